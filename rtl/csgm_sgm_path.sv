@@ -65,7 +65,7 @@ module csgm_sgm_path #(
     for (int i = Np - 1; i >= 1; i--) begin
       t[i] = (t[2*i] < t[2*i+1]) ? t[2*i] : t[2*i+1];
     end
+    min_o = t[1];  // in the process: Icarus 11 does not update a continuous assign from t[1]
   end
-  assign min_o = t[1];
 
 endmodule
