@@ -81,6 +81,13 @@ function(csgm_verilate top cfg)
     # the models are built with FST tracing (TRACE_FST above): the runtime must agree
     target_compile_definitions(csgm_verilated_rt PRIVATE VM_COVERAGE=0 VM_SC=0 VM_TRACE=1 VM_TRACE_VCD=0 VM_TRACE_FST=1)
     target_link_libraries(csgm_verilated_rt PUBLIC Threads::Threads)
+    if(CSGM_SANITIZE)
+      # Verilator's bundled FST writer (gtkwave/fstapi.c, included by verilated_fst_c.cpp) stores
+      # 32-bit words at unaligned addresses on purpose; UBSan's alignment check is waived for that
+      # one file of the third-party runtime, every other check stays on.
+      set_source_files_properties(${VERILATOR_ROOT}/include/verilated_fst_c.cpp PROPERTIES
+                                  COMPILE_OPTIONS -fno-sanitize=alignment)
+    endif()
     find_package(ZLIB QUIET)
     if(ZLIB_FOUND)
       target_link_libraries(csgm_verilated_rt PUBLIC ZLIB::ZLIB)

@@ -86,10 +86,14 @@ def summary(cells):
 
 
 def main(argv):
-    if not argv:
+    if not argv or argv[0] in ("-h", "--help"):
         print(__doc__)
-        return 2
-    text = open(argv[0], encoding="utf-8").read()
+        return 0 if argv else 2
+    try:
+        text = open(argv[0], encoding="utf-8").read()
+    except OSError as e:
+        print(f"yosys_summary: cannot read {argv[0]}: {e.strerror}", file=sys.stderr)
+        return 1
     s = summary(cells_of(text))
     req = []
     i = 1
@@ -104,9 +108,15 @@ def main(argv):
         elif argv[i] == "--all":
             all_modules = True
         elif argv[i] == "--require" and i + 1 < len(argv):
-            k, v = argv[i + 1].split("=")
+            k, _, v = argv[i + 1].partition("=")
+            if not k or not v.isdigit():
+                print(f"yosys_summary: --require wants CELL=MIN, got '{argv[i + 1]}'", file=sys.stderr)
+                return 2
             req.append((k, int(v)))
             i += 1
+        else:
+            print(f"yosys_summary: unknown argument '{argv[i]}' (see --help)", file=sys.stderr)
+            return 2
         i += 1
     if as_json:
         print(json.dumps(s))

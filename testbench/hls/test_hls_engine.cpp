@@ -101,10 +101,15 @@ TEST(HlsEngine, RejectsInvalidRuntime) {
 // odd stripe height, a centre-symmetric census and the SAD cost (sad5x5).
 TEST(HlsEngine, EqualsModelOnRandomFrames) {
   const uint64_t s = seed();
+  int ran = 0;
   for (const char* cfg : {"small", "t_p4", "t_ovl", "t_odd", "t_cs", "sad5x5"}) {
     auto hls = make_hls_engine(cfg);
     auto model = make_model_engine(cfg);
-    ASSERT_TRUE(hls && model) << cfg;
+    if (!hls || !model) {  // left out of this build (CSGM_HLS_ENGINE_CONFIGS / CSGM_MODEL_CONFIGS)
+      std::cout << "[ skipped  ] " << cfg << ": not built in this build" << std::endl;
+      continue;
+    }
+    ++ran;
     const ConfigInfo& c = model->config();
     std::mt19937_64 rng(s ^ std::hash<std::string>()(cfg));
     auto uni = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
@@ -128,6 +133,7 @@ TEST(HlsEngine, EqualsModelOnRandomFrames) {
                        std::to_string(h) + " (CSGM_SEED=" + std::to_string(s) + ")");
     }
   }
+  if (ran == 0) GTEST_SKIP() << "none of the configurations is built for both the hls and the model engine";
 }
 
 // Teddy, configuration default at its own size (450 x 375), the defaults.
@@ -141,9 +147,8 @@ TEST(HlsEngine, EqualsModelOnRealPair) {
   p.height = l.rows;
   p.left.assign(l.begin<uint8_t>(), l.end<uint8_t>());
   p.right.assign(r.begin<uint8_t>(), r.end<uint8_t>());
-  auto hls = make_hls_engine("default");
-  auto model = make_model_engine("default");
-  ASSERT_TRUE(hls && model);
+  CSGM_ENGINE_OR_SKIP(hls, make_hls_engine, "default");
+  CSGM_ENGINE_OR_SKIP(model, make_model_engine, "default");
   expect_equal(*hls, *model, p, defaults_for(*model, p.width, p.height), "teddy default");
 }
 

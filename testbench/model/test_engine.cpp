@@ -57,8 +57,7 @@ bool load_for(const ConfigInfo& c, const PairName& pn, GreyPair& p) {
 // configuration's defaults: every pixel of the final map equals the reference.
 TEST(ModelEngine, RealPairEqualsReference) {
   const uint64_t s = seed();
-  auto e = make_model_engine("default");
-  ASSERT_TRUE(e);
+  CSGM_ENGINE_OR_SKIP(e, make_model_engine, "default");
   int found = 0;
   for (const PairName& pn : {PairName{"middlebury2003", "tsukuba"}, PairName{"middlebury2003", "teddy"}}) {
     GreyPair p;
@@ -73,8 +72,7 @@ TEST(ModelEngine, RealPairEqualsReference) {
 TEST(ModelEngine, RealPairsSweep) {
   const uint64_t s = seed();
   Rng g(s);
-  auto e = make_model_engine("default");
-  ASSERT_TRUE(e);
+  CSGM_ENGINE_OR_SKIP(e, make_model_engine, "default");
   int found = 0;
   for (const PairName& pn : real_pairs()) {
     GreyPair p;

@@ -449,8 +449,7 @@ TEST(RefineRealPair, LowersBadPixelsOnTeddy) {
   LoadedPair lp;
   std::string err;
   ASSERT_TRUE(load_dataset_pair(dir, lp, err)) << err;
-  auto e = make_model_engine("default");
-  ASSERT_TRUE(e);
+  CSGM_ENGINE_OR_SKIP(e, make_model_engine, "default");
   Runtime rt = e->config().defaults;
   rt.width = lp.pair.width;
   rt.height = lp.pair.height;

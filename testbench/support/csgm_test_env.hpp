@@ -45,3 +45,12 @@ inline bool trace_enabled() {
   if (dir.empty())                                                                                  \
     GTEST_SKIP() << "dataset pair " << set << "/" << scene << " not found under "                   \
                  << ::csgm::test::datasets_dir() << " (set CSGM_DATASETS); skipping"
+
+// `auto var = make(name)` for an engine factory (make_model_engine, make_hls_engine) that returns
+// null for a configuration this build leaves out (CSGM_MODEL_CONFIGS, CSGM_HLS_ENGINE_CONFIGS):
+// the test is skipped, saying which engine and which cache variable, instead of failing.
+#define CSGM_ENGINE_OR_SKIP(var, make, name)                                                        \
+  auto var = make(name);                                                                            \
+  if (!var)                                                                                         \
+    GTEST_SKIP() << #make "(\"" << name << "\"): configuration not built in this build "           \
+                 << "(CSGM_MODEL_CONFIGS / CSGM_HLS_ENGINE_CONFIGS); skipping"
