@@ -47,6 +47,13 @@ function(csgm_verilate top cfg)
   set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   # Verilated code triggers the project's -Wextra; it is generated, not ours
   target_compile_options(${lib} PRIVATE -w)
+  if(CSGM_SANITIZE)
+    # Generated code only: its trace functions read 64-bit values from Verilator's 32-bit-aligned
+    # trace buffer (verilated_trace.h) and shift 16-bit array elements, promoted to int, into bit
+    # 31 (Vcsgm_top_small__Trace__0.cpp, the P2 table); both by design of Verilator 5.006, so
+    # UBSan's alignment and shift-base checks are waived here and stay on everywhere else.
+    target_compile_options(${lib} PRIVATE -fno-sanitize=alignment,shift-base)
+  endif()
   verilate(${lib}
     SOURCES ${CSGM_RTL_WAIVERS} ${CSGM_GEN_DIR}/${cfg}/csgm_params_pkg.sv ${CSGM_RTL_SOURCES} ${A_EXTRA_SOURCES}
     TOP_MODULE ${top}
@@ -83,10 +90,11 @@ function(csgm_verilate top cfg)
     target_link_libraries(csgm_verilated_rt PUBLIC Threads::Threads)
     if(CSGM_SANITIZE)
       # Verilator's bundled FST writer (gtkwave/fstapi.c, included by verilated_fst_c.cpp) stores
-      # 32-bit words at unaligned addresses on purpose; UBSan's alignment check is waived for that
-      # one file of the third-party runtime, every other check stays on.
+      # 32-bit words at unaligned addresses and left-shifts negative values on purpose; UBSan's
+      # alignment and shift-base checks are waived for that one file of the third-party runtime,
+      # every other check stays on.
       set_source_files_properties(${VERILATOR_ROOT}/include/verilated_fst_c.cpp PROPERTIES
-                                  COMPILE_OPTIONS -fno-sanitize=alignment)
+                                  COMPILE_OPTIONS -fno-sanitize=alignment,shift-base)
     endif()
     find_package(ZLIB QUIET)
     if(ZLIB_FOUND)

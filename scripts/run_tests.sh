@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
-# README command 2 (and .ci/run): install dependencies, build, run every test.
+# README command 2 (and .ci/run): install dependencies, build, run every test, then the sanitizer
+# job (scripts/run_sanitize.sh: AddressSanitizer + UndefinedBehaviorSanitizer build in build-asan/).
+#   scripts/run_tests.sh [ctest arguments for the main build]
+#   CSGM_SANITIZE_JOB=0 scripts/run_tests.sh     the main build and tests only
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh
 scripts/build.sh
 JOBS=${CSGM_JOBS:-$(nproc)}
-cd build
-ctest --output-on-failure -j"$JOBS" -LE full "$@"
+(cd build && ctest --output-on-failure -j"$JOBS" -LE full "$@")
+case "${CSGM_SANITIZE_JOB:-1}" in
+  1) scripts/run_sanitize.sh ;;
+  0) echo "run_tests: sanitizer job skipped (CSGM_SANITIZE_JOB=0)" ;;
+  *) echo "run_tests: CSGM_SANITIZE_JOB must be 0 or 1, got '${CSGM_SANITIZE_JOB}'" >&2; exit 2 ;;
+esac

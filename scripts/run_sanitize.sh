@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Sanitizer job (docs/reliability.md): AddressSanitizer + UndefinedBehaviorSanitizer build of the
+# model, the command, the HLS wrapper and the C++ testbenches (the Verilated RTL of `small` with
+# them), into build-asan/, then the tests of configurations `small`, `default` and `d128` (model
+# and command) and the test configurations.
+# Any sanitizer report ends the test that triggered it (-fno-sanitize-recover=all) and fails the job.
+# Called by scripts/run_tests.sh after the main tests; on its own:
+#   scripts/run_sanitize.sh [ctest arguments]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install_deps.sh
+JOBS=${CSGM_JOBS:-$(nproc)}
+# -O1 -g1: line tables for the reports, a quicker build than -O2 -g
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCSGM_SANITIZE=ON \
+  -DCSGM_MODEL_CONFIGS="small;default;d128;t_full;t_odd" -DCSGM_RTL_CONFIGS=small -DCSGM_RTL_LINT_CONFIGS=small \
+  -DCSGM_HLS_TB_CONFIGS=small -DCSGM_HLS_ENGINE_CONFIGS=small >/dev/null
+cmake --build build-asan -j"$JOBS"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:halt_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+cd build-asan
+# bench: timing smoke tests, meaningless under the sanitizers; SynthYosys: Yosys, no C++ of ours
+ctest --output-on-failure -j"$JOBS" -LE "full|bench" -E "^SynthYosys\." "$@"
