@@ -1,9 +1,7 @@
 // Stage `wta` (docs/fixed_point.md s7): winner takes all (equal cost: lowest disparity wins), the
 // uniqueness test, the confidence and the fixed-point parabola subpixel step.  S is passed on for
 // the right view of csgm_lr_check.  Pipeline (global stall): input register, argmin, second best
-// and neighbours, then the subpixel division (4-bit quotient), the word and the first four steps
-// of the confidence division, then its last four steps (the 8-step division in one cycle was the
-// core's longest path, docs/resources.md).
+// and neighbours, then the two small restoring divisions (8-bit and 4-bit quotients) and the word.
 module csgm_wta #(
   parameter int MaxDisp    = csgm_params_pkg::MaxDisp,
   parameter int AggCostW   = csgm_params_pkg::AggCostW,
@@ -148,24 +146,25 @@ module csgm_wta #(
     end
   end
 
-  // confidence: (255 * (S2 - S*)) / S2, quotient 0..255 (restoring division, 8 steps): the
-  // quotient bits 7..4 here, bits 3..0 in stage 3 from the registered partial remainder
+  // confidence: (255 * (S2 - S*)) / S2, quotient 0..255 (restoring division, 8 steps)
   localparam int CN = A + 8;
   logic [CN-1:0] cnum, crem;
-  logic [7:4]    cq_hi;
+  logic [7:0]    cq;
   logic [A-1:0]  gap;
   assign gap = sec2_q - best2_q;
   always_comb begin
-    cnum  = CN'(gap) * CN'(255);
-    crem  = cnum;
-    cq_hi = '0;
-    for (int i = 7; i >= 4; i--) begin
+    cnum = CN'(gap) * CN'(255);
+    crem = cnum;
+    cq   = '0;
+    for (int i = 7; i >= 0; i--) begin
       if ((CN+8)'(crem) >= ((CN+8)'(sec2_q) << i)) begin
-        crem     = CN'((CN+8)'(crem) - ((CN+8)'(sec2_q) << i));
-        cq_hi[i] = 1'b1;
+        crem  = CN'((CN+8)'(crem) - ((CN+8)'(sec2_q) << i));
+        cq[i] = 1'b1;
       end
     end
   end
+  logic [7:0] conf;
+  assign conf = !sec_ok2_q ? 8'd255 : (sec2_q == '0 ? 8'd0 : cq);
 
   // uniqueness: invalid iff S2 exists and 100 * S* > (100 - U) * S2
   logic [A+7:0] lhs, rhs;
@@ -207,61 +206,19 @@ module csgm_wta #(
     if (!unique_ok) word = 16'hFFFF;
   end
 
-  // ---- stage 3: word known, second half of the confidence division ------------------------------
-  logic                v3_q;
-  logic [SW-1:0]       s3_q;
-  logic [PW-1:0]       p3_q;
-  logic [DispIdxW-1:0] bd3_q;
-  logic [15:0]         word3_q;
-  logic [CN-1:0]       crem3_q;
-  logic [7:4]          cqh3_q;
-  logic [A-1:0]        sec3_q;
-  logic                sec_ok3_q;
-  always_ff @(posedge clk_i) begin
-    if (!rst_ni) v3_q <= 1'b0;
-    else if (ce) v3_q <= v2_q;
-  end
-  always_ff @(posedge clk_i) begin
-    if (ce && v2_q) begin
-      s3_q      <= s2v_q;
-      p3_q      <= p2_q;
-      bd3_q     <= bd2_q;
-      word3_q   <= word;
-      crem3_q   <= crem;
-      cqh3_q    <= cq_hi;
-      sec3_q    <= sec2_q;
-      sec_ok3_q <= sec_ok2_q;
-    end
-  end
-
-  logic [CN-1:0] crem_lo;
-  logic [3:0]    cq_lo;
-  always_comb begin
-    crem_lo = crem3_q;
-    cq_lo   = '0;
-    for (int i = 3; i >= 0; i--) begin
-      if ((CN+8)'(crem_lo) >= ((CN+8)'(sec3_q) << i)) begin
-        crem_lo  = CN'((CN+8)'(crem_lo) - ((CN+8)'(sec3_q) << i));
-        cq_lo[i] = 1'b1;
-      end
-    end
-  end
-  logic [7:0] conf;
-  assign conf = !sec_ok3_q ? 8'd255 : (sec3_q == '0 ? 8'd0 : {cqh3_q, cq_lo});
-
   // ---- output --------------------------------------------------------------------------------
   logic out_valid_q;
   always_ff @(posedge clk_i) begin
     if (!rst_ni) out_valid_q <= 1'b0;
-    else if (ce) out_valid_q <= v3_q;
+    else if (ce) out_valid_q <= v2_q;
   end
   always_ff @(posedge clk_i) begin
-    if (ce && v3_q) begin
-      out_word_o  <= word3_q;
-      out_dint_o  <= bd3_q;
+    if (ce && v2_q) begin
+      out_word_o  <= word;
+      out_dint_o  <= bd2_q;
       out_conf_o  <= conf;
-      out_s_o     <= s3_q;
-      {out_x_o, out_flags_o} <= p3_q;
+      out_s_o     <= s2v_q;
+      {out_x_o, out_flags_o} <= p2_q;
     end
   end
   assign out_valid_o = out_valid_q;
