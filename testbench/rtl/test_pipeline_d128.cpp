@@ -4,56 +4,18 @@
 #include <gtest/gtest.h>
 
 #include "Vcsgm_top_d128.h"
-#include "csgm_test_env.hpp"
-#include "pipeline_check.hpp"
-#include "test_images.hpp"
+#include "pipeline_full_size.hpp"
 
 namespace {
 
 using Cfg = csgm::params::D128;
 using Top = Vcsgm_top_d128;
-using namespace csgm::rtl;
-using Runner = TopRunner<Cfg, Top>;
 
-void run_pair(const csgm::GreyPair& p, const char* what, const Stalls& st, int frames = 1) {
-  const uint64_t seed = csgm::test::seed();
-  Runner r(seed, st);
-  r.reset();
-  const csgm::Runtime rt = default_runtime<Cfg>(p.width, p.height);
-  const auto m = run_model<Cfg>(p, rt);
-  ASSERT_TRUE(r.configure(rt));
-  for (int f = 0; f < frames; ++f) r.push(frame_beats(p));
-  const size_t n = static_cast<size_t>(frames) * p.width * p.height;
-  ASSERT_TRUE(r.run_to(n)) << what;
-  Scoreboard sb(std::string("pipeline d128 ") + what, seed);
-  size_t k = 0;
-  for (int f = 0; f < frames; ++f) check_frame(sb, m, r.out(), k);
-  EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
-  if (frames > 1) {
-    const double period = static_cast<double>(r.sof_cycles.back() - r.sof_cycles.front()) / (frames - 1);
-    std::cout << "[ timing   ] d128 " << what << " " << p.width << "x" << p.height << ": " << period
-              << " cycles/frame = " << period / (p.width * p.height) << " cycles/pixel, latency "
-              << r.out()[0].cycle - r.sof_cycles[0] << " cycles" << std::endl;
-    // the only gap between frames is the census flush (Ry rows + Rx beats)
-    const int ry = (Cfg::CensusH - 1) / 2, rx = (Cfg::CensusW - 1) / 2;
-    EXPECT_LE(period, static_cast<double>(p.width) * (p.height + ry) + rx + 4);
-  }
-}
-
-TEST(PipelineRtlD128, MiddleburyFullSize) {
-  int done = 0;
-  for (const char* scene : {"teddy", "cones"}) {
-    const auto p = load_pair(csgm::test::pair_dir("middlebury2003", scene), Cfg::MaxWidth, Cfg::MaxHeight);
-    if (p.width == 0) continue;
-    run_pair(p, scene, kBothStalls);
-    ++done;
-  }
-  if (done == 0) GTEST_SKIP() << "no Middlebury 2003 pairs under " << csgm::test::datasets_dir();
-}
+TEST(PipelineRtlD128, MiddleburyFullSize) { csgm::rtl::run_middlebury_full_size<Cfg, Top>("d128"); }
 
 TEST(PipelineRtlD128, HdBackToBackOnePixelPerClock) {
-  const auto p = random_pair(Cfg::MaxWidth, Cfg::MaxHeight, Cfg::MaxDisp, csgm::test::seed());
-  run_pair(p, "random", kNoStalls, 2);
+  const auto p = csgm::rtl::random_pair(Cfg::MaxWidth, Cfg::MaxHeight, Cfg::MaxDisp, csgm::test::seed());
+  csgm::rtl::run_full_size_pair<Cfg, Top>("d128", p, "random", csgm::rtl::kNoStalls, 2);
 }
 
 }  // namespace
