@@ -117,8 +117,17 @@ def main(argv):
         print(__doc__)
         return 2
     d = argv[0]
+    if not os.path.isfile(os.path.join(d, "yosys", "synth_xcup.ys")):
+        print(f"yosys_memories: {d} is not a folder written by `csgm synth` (no yosys/synth_xcup.ys)", file=sys.stderr)
+        return 1
+    if "--top" in argv and argv.index("--top") + 1 >= len(argv):
+        print("yosys_memories: --top needs a module name", file=sys.stderr)
+        return 2
     top = argv[argv.index("--top") + 1] if "--top" in argv else "csgm_top"
     js = os.path.join(d, "reports", "yosys_memories.json") if "--no-run" in argv else run(d, top)
+    if not os.path.isfile(js):
+        print(f"yosys_memories: {js} does not exist (run without --no-run first)", file=sys.stderr)
+        return 1
     rows = memories(js)
     formula = formula_of(d)
     print(f"{'memory (flattened name)':64s} {'depth':>6s} {'width':>6s} {'bits':>9s} rd wr rd-reg  buffer")
