@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ -z "${CSGM_BIN:-}" ]; then
   scripts/install_deps.sh
-  scripts/build.sh
+  scripts/build.sh --target csgm   # the command and what it links; scripts/run_tests.sh builds the rest
   CSGM_BIN=build/bin/csgm
 fi
 DATA=/usr/share/doc/opencv-doc/examples/data
