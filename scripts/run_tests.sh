@@ -7,6 +7,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh
 scripts/build.sh
+# current Yosys + nextpnr-ecp5 from PyPI for the PnrEcp5 tests (label fpga); they report SKIPPED
+# where the tools cannot be installed
+scripts/install_fpga_tools.sh || echo "run_tests: ECP5 tools not installed; PnrEcp5.* will be SKIPPED"
 JOBS=${CSGM_JOBS:-$(nproc)}
 (cd build && ctest --output-on-failure -j"$JOBS" -LE full "$@")
 case "${CSGM_SANITIZE_JOB:-1}" in
