@@ -40,6 +40,7 @@ const std::vector<Key>& keys() {
     };
     v.push_back(Key{"segmentation", Kind::Seg, 0, 0, false, "", nullptr, nullptr, nullptr});
     I("conf_threshold", 0, 256, "", [](Params& p) -> int& { return p.conf_threshold; });
+    R("doubt_share", 0, 1, false, [](Params& p) -> double& { return p.doubt_share; });
     I("texture_window", 3, 31, "odd", [](Params& p) -> int& { return p.texture_window; });
     R("texture_threshold", 0, 128, false, [](Params& p) -> double& { return p.texture_threshold; });
     R("ms_spatial", 0, 100, true, [](Params& p) -> double& { return p.ms_spatial; });
@@ -62,6 +63,9 @@ const std::vector<Key>& keys() {
     R("min_inlier_ratio", 0, 1, false, [](Params& p) -> double& { return p.min_inlier_ratio; });
     R("max_slant", 0, 16, false, [](Params& p) -> double& { return p.max_slant; });
     R("max_residual", 0, 64, true, [](Params& p) -> double& { return p.max_residual; });
+    R("split_jump", 0, 64, false, [](Params& p) -> double& { return p.split_jump; });
+    I("local_radius", 0, 64, "", [](Params& p) -> int& { return p.local_radius; });
+    R("local_agree", 0, 1, false, [](Params& p) -> double& { return p.local_agree; });
     v.push_back(Key{"seed", Kind::Seed, 0, 4294967295.0, false, "", nullptr, nullptr, nullptr});
     B("replace_untextured", [](Params& p) -> bool& { return p.replace_untextured; });
     return v;

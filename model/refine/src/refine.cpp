@@ -22,6 +22,115 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// The 3-channel image that is segmented: the left image (colour), or (texture picture, grey, grey).
+cv::Mat segmentation_input(const cv::Mat& left, const cv::Mat& grey, const cv::Mat& texture8, const Params& p) {
+  cv::Mat seg_in;
+  if (p.segmentation == Segmentation::Color) {
+    if (left.channels() == 3) seg_in = left;
+    else cv::cvtColor(left, seg_in, cv::COLOR_GRAY2BGR);
+  } else {
+    cv::merge(std::vector<cv::Mat>{texture8, grey, grey}, seg_in);
+  }
+  return seg_in;
+}
+
+// The frame's confidence threshold: conf_threshold, lowered (doubt_share < 1) to the largest t at
+// which at most doubt_share of the LR-valid pixels have conf < t.  A frame whose confidence is low
+// everywhere (a textureless scene) then does not make most of its pixels doubtful.
+int frame_conf_threshold(const FrameResult& hw, const Params& p) {
+  if (p.doubt_share >= 1.0) return p.conf_threshold;
+  std::array<long, 257> hist{};
+  long valid = 0;
+  for (size_t i = 0; i < hw.disp.size(); ++i)
+    if (hw.unfilled[i] != kInvalid && hw.disp[i] != kInvalid) ++hist[std::min<int>(hw.conf[i], 256)], ++valid;
+  const double allowed = p.doubt_share * double(valid);
+  long below = 0;  // pixels with conf < t
+  int t = 0;
+  for (; t < p.conf_threshold; ++t) {
+    if (double(below + hist[t]) > allowed) break;
+    below += hist[t];
+  }
+  return t;
+}
+
+// Guard rail 1: split the segments of `labels` (1..ns) where the trusted disparities jump.  Trusted
+// pixels of one segment at most 2 px apart (5x5 window) are connected when their disparities differ by
+// at most split_jump; a component is a surface when it alone has the support a segment needs for a
+// plane (min_support and min_support_ratio of the segment).  A segment with two or more surfaces is
+// divided: every pixel goes to the surface nearest to it inside the segment (breadth first,
+// 4-connected, ties to the lower surface).  The first surface keeps the label, the others get new
+// ones.  Returns the new number of labels; *split counts the segments divided.
+int split_at_jumps(cv::Mat& labels, int ns, const std::vector<char>& trusted, const std::vector<float>& dsup,
+                   const Params& p, int* split) {
+  *split = 0;
+  if (p.split_jump <= 0) return ns;
+  const int w = labels.cols, h = labels.rows;
+  const size_t n = static_cast<size_t>(w) * h;
+  const int* lab = labels.ptr<int>(0);
+  std::vector<int> parent(n, -1);
+  for (size_t i = 0; i < n; ++i)
+    if (trusted[i] && lab[i] > 0) parent[i] = static_cast<int>(i);
+  auto root = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int i = y * w + x;
+      if (parent[i] < 0) continue;
+      for (int dy = 0; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
+          if (dy == 0 && dx <= 0) continue;
+          const int xx = x + dx, yy = y + dy;
+          if (xx < 0 || xx >= w || yy >= h) continue;
+          const int j = yy * w + xx;
+          if (parent[j] < 0 || lab[j] != lab[i] || std::abs(dsup[i] - dsup[j]) > p.split_jump) continue;
+          const int a = root(i), b = root(j);
+          if (a != b) parent[std::max(a, b)] = std::min(a, b);
+        }
+    }
+  std::vector<int> seg_size(ns + 1, 0), comp_size(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    ++seg_size[lab[i]];
+    if (parent[i] >= 0) ++comp_size[root(static_cast<int>(i))];
+  }
+  // surfaces per segment, in raster order of their first pixel
+  std::vector<std::vector<int>> surfaces(ns + 1);
+  for (size_t i = 0; i < n; ++i)
+    if (parent[i] == static_cast<int>(i)) {
+      const int s = lab[i];
+      if (comp_size[i] >= p.min_support && double(comp_size[i]) >= p.min_support_ratio * seg_size[s]) surfaces[s].push_back(static_cast<int>(i));
+    }
+  std::vector<int> sub(n, -1);  // new label of the pixels of divided segments
+  std::vector<int> new_label_of_root(n, 0);
+  std::vector<int> queue;
+  int next = ns;
+  bool any = false;
+  for (int s = 1; s <= ns; ++s) {
+    if (surfaces[s].size() < 2) continue;
+    ++*split;
+    any = true;
+    for (size_t k = 0; k < surfaces[s].size(); ++k) new_label_of_root[surfaces[s][k]] = k == 0 ? s : ++next;
+  }
+  if (!any) return ns;
+  // breadth first from every surface pixel of the divided segments at once
+  for (size_t i = 0; i < n; ++i)
+    if (parent[i] >= 0) {
+      const int r = root(static_cast<int>(i));
+      if (new_label_of_root[r] > 0) sub[i] = new_label_of_root[r], queue.push_back(static_cast<int>(i));
+    }
+  for (size_t q = 0; q < queue.size(); ++q) {
+    const int i = queue[q], x = i % w, y = i / w;
+    const int nb[4] = {x + 1 < w ? i + 1 : -1, x > 0 ? i - 1 : -1, y + 1 < h ? i + w : -1, y > 0 ? i - w : -1};
+    for (int j : nb)
+      if (j >= 0 && sub[j] < 0 && lab[j] == lab[i] && surfaces[lab[j]].size() >= 2) sub[j] = sub[i], queue.push_back(j);
+  }
+  int* out = labels.ptr<int>(0);
+  for (size_t i = 0; i < n; ++i)
+    if (sub[i] > 0) out[i] = sub[i];
+  return next;
+}
+
 }  // namespace
 
 cv::Mat grey_of(const cv::Mat& left) {
@@ -78,7 +187,16 @@ cv::Mat label_picture(const cv::Mat& labels) {
   return out;
 }
 
-Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Params& p) {
+cv::Mat mean_shift_image(const cv::Mat& left, const Params& p) {
+  const std::string bad = validate(p);
+  if (!bad.empty()) throw std::invalid_argument("refine parameters: " + bad);
+  const cv::Mat grey = grey_of(left);
+  cv::Mat tex8;
+  if (p.segmentation == Segmentation::Texture) texture_map(grey, p.texture_window).convertTo(tex8, CV_8UC1, p.texture_gain);
+  return detail::mean_shift(segmentation_input(left, grey, tex8, p), p);
+}
+
+Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Params& p, const cv::Mat* filtered_in) {
   const std::string bad = validate(p);
   if (!bad.empty()) throw std::invalid_argument("refine parameters: " + bad);
   if (left.empty()) throw std::invalid_argument("refine: the left image is empty");
@@ -101,12 +219,14 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
   res.texture_std = texture_map(grey, p.texture_window);
   res.texture_std.convertTo(res.texture, CV_8UC1, p.texture_gain);  // saturating, rounded
   res.doubtful.create(h, w, CV_8UC1);
+  const int conf_threshold = frame_conf_threshold(hw, p);
+  st.conf_threshold = conf_threshold;
   std::vector<char> trusted(n);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const size_t i = static_cast<size_t>(y) * w + x;
       const bool valid = hw.unfilled[i] != kInvalid && hw.disp[i] != kInvalid;
-      const bool confident = hw.conf[i] >= p.conf_threshold;
+      const bool confident = hw.conf[i] >= conf_threshold;
       const bool textured = res.texture_std.at<float>(y, x) >= p.texture_threshold;
       trusted[i] = valid && confident && textured;
       const bool doubt = !valid || !confident || (p.replace_untextured && !textured);
@@ -117,14 +237,10 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
 
   // segmentation
   const auto t1 = Clock::now();
-  cv::Mat seg_in;
-  if (p.segmentation == Segmentation::Color) {
-    if (left.channels() == 3) seg_in = left;
-    else cv::cvtColor(left, seg_in, cv::COLOR_GRAY2BGR);
-  } else {
-    cv::merge(std::vector<cv::Mat>{res.texture, grey, grey}, seg_in);
-  }
-  const cv::Mat filtered = detail::mean_shift(seg_in, p);
+  if (filtered_in && (filtered_in->type() != CV_8UC3 || filtered_in->size() != left.size()))
+    throw std::invalid_argument("refine: the mean-shift image given does not match the left image");
+  const cv::Mat filtered =
+      filtered_in ? *filtered_in : detail::mean_shift(segmentation_input(left, grey, res.texture, p), p);
   st.ms_segment = ms_since(t1);
 
   // one segmentation per member of the ensemble (flood-fill tolerances seg_tolerance, then
@@ -152,7 +268,13 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
         return reg.support[i] < p.min_support || double(reg.support[i]) < p.min_support_ratio * reg.size[i];
       }, p.merge_max_color);
     int ns = 0;
-    const cv::Mat labels = detail::final_labels(reg, p.min_segment, &ns);
+    cv::Mat labels = detail::final_labels(reg, p.min_segment, &ns);
+    // support disparities (px) of the trusted pixels
+    std::vector<float> dsup(n, 0);
+    for (size_t i = 0; i < n; ++i)
+      if (trusted[i]) dsup[i] = static_cast<float>(p.support_from_final ? hw.disp[i] : hw.unfilled[i]) / 16.0f;
+    int split = 0;
+    ns = split_at_jumps(labels, ns, trusted, dsup, p, &split);
     st.ms_regions += ms_since(tm);
 
     // support per segment: the trusted pixels' words of the final map (3x3 median) or of the
@@ -167,7 +289,7 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
         if (l[x] > 0 && trusted[i]) {
           sx[l[x]].push_back(static_cast<float>(x));
           sy[l[x]].push_back(static_cast<float>(y));
-          sd[l[x]].push_back(static_cast<float>(p.support_from_final ? hw.disp[i] : hw.unfilled[i]) / 16.0f);
+          sd[l[x]].push_back(dsup[i]);
         }
       }
     }
@@ -182,23 +304,60 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
         fits[s] = fit_plane(sx[s], sy[s], sd[s], p, p.seed + static_cast<uint32_t>(s));
       }
     }
+    // guard rail 2 (local_radius > 0): which trusted pixels agree with their segment's plane
+    std::vector<char> agrees;
+    if (p.local_radius > 0) {
+      agrees.assign(n, 0);
+      for (int y = 0; y < h; ++y) {
+        const int* l = labels.ptr<int>(y);
+        for (int x = 0; x < w; ++x) {
+          const size_t i = static_cast<size_t>(y) * w + x;
+          if (trusted[i] && l[x] > 0 && fits[l[x]].status == FitStatus::Ok)
+            agrees[i] = std::abs(dsup[i] - fits[l[x]].plane.at(x, y)) <= p.inlier_threshold;
+        }
+      }
+    }
+    // the trusted pixels of segment `lab` in the window of local_radius around (x, y) (sampled every
+    // local_radius / 4 pixels): at least one, and at least local_agree of them agree with the plane
+    const int lr = p.local_radius, step = std::max(1, lr / 4);
+    const int* lab0 = labels.ptr<int>(0);
+    auto locally_agrees = [&](int x, int y, int lab) {
+      int near = 0, agree = 0;
+      for (int yy = std::max(0, y - lr); yy <= std::min(h - 1, y + lr); yy += step)
+        for (int xx = std::max(0, x - lr); xx <= std::min(w - 1, x + lr); xx += step) {
+          const size_t j = static_cast<size_t>(yy) * w + xx;
+          if (lab0[j] != lab || !trusted[j]) continue;
+          ++near;
+          agree += agrees[j];
+        }
+      return near > 0 && double(agree) >= p.local_agree * near;
+    };
     // the plane disparity of every doubtful pixel whose segment has an accepted plane that lies in
-    // [0, num_disp - 1] there (NaN elsewhere)
+    // [0, num_disp - 1] there and (guard rail 2) agrees with the trusted pixels near it (NaN elsewhere:
+    // the pipeline's value stays unless another member gives one)
     std::vector<float>& md = member_d[m];
     md.assign(n, std::numeric_limits<float>::quiet_NaN());
+    int rejected = 0;
     for (int y = 0; y < h; ++y) {
       const int* l = labels.ptr<int>(y);
       for (int x = 0; x < w; ++x) {
         const size_t i = static_cast<size_t>(y) * w + x;
         if (!res.doubtful.data[i] || l[x] == 0 || fits[l[x]].status != FitStatus::Ok) continue;
         const double d = fits[l[x]].plane.at(x, y);
-        if (d >= 0 && d <= dmax) md[i] = static_cast<float>(d);
+        if (!(d >= 0 && d <= dmax)) continue;
+        if (lr > 0 && !locally_agrees(x, y, l[x])) {
+          ++rejected;
+          continue;
+        }
+        md[i] = static_cast<float>(d);
       }
     }
     if (m == 0) {  // the debug outputs describe the first member
       res.labels = labels;
       res.fits = std::move(fits);
       st.segments = ns;
+      st.split_segments = split;
+      st.local_rejected = rejected;
       for (const FitResult& fr : res.fits) {
         ++st.fit_status[static_cast<int>(fr.status)];
         st.planes += fr.status == FitStatus::Ok;

@@ -27,7 +27,9 @@ struct Params {
   Segmentation segmentation = Segmentation::Color;
 
   // -- which pixels are doubtful --------------------------------------------------------------
-  int conf_threshold = 100;         // conf (0..255, docs/fixed_point.md s7) below this: not confident
+  int conf_threshold = 100;         // conf (0..255, docs/fixed_point.md s7) below this: not confident ...
+  double doubt_share = 1.0;         // ... and below the frame's own threshold: the largest t such that
+                                    // at most this share of the LR-valid pixels has conf < t (1 = off)
   int texture_window = 5;           // odd side of the window of the windowed standard deviation
   double texture_threshold = 1.0;   // grey-level standard deviation below this: untextured
 
@@ -57,6 +59,13 @@ struct Params {
   double max_slant = 1.0;           // |dd/dx| and |dd/dy| (px of disparity per pixel) at most
   double max_residual = 0.7;        // RMS residual of the inliers (px) at most
   uint32_t seed = 1;                // RANSAC seed; segment k uses seed + k (deterministic)
+
+  // -- guard rails (docs/refine.md) -------------------------------------------------------------
+  double split_jump = 0;            // split segments where trusted disparities within 2 px of each other
+                                    // differ by more than this (px; 0 = off)
+  int local_radius = 0;             // a plane replaces a pixel only if the trusted pixels of its segment
+                                    // within this radius (px; 0 = off) agree with it ...
+  double local_agree = 0.5;         // ... at least this share of them are within inlier_threshold of it
 
   // -- replacement -----------------------------------------------------------------------------
   bool replace_untextured = true;   // untextured pixels are doubtful even when confident
@@ -116,6 +125,9 @@ struct Stats {
   int doubtful = 0;         // pixels that were candidates for replacement
   int replaced = 0;         // pixels that got the plane's disparity
   int fit_status[7] = {};   // segments per FitStatus
+  int conf_threshold = 0;   // the frame's confidence threshold (conf_threshold, or lower by doubt_share)
+  int split_segments = 0;   // segments split at disparity jumps (first ensemble member)
+  int local_rejected = 0;   // doubtful pixels whose plane the local check refused (first ensemble member)
   // times: doubt masks + texture, mean shift, regions + merging (all members), plane fits + replacement
   double ms_texture = 0, ms_segment = 0, ms_regions = 0, ms_fit = 0, ms_total = 0;
 };
@@ -136,7 +148,13 @@ struct Result {
 /// CV_8UC1 grey (then both modes segment grey-based images).  hw: the engine's FrameResult of that
 /// frame (disp, unfilled and conf, width*height each).  num_disp: the runtime num_disp of the frame.
 /// Throws std::invalid_argument on invalid params (the validate() text) or inconsistent sizes.
-Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Params& p);
+/// filtered (optional): mean_shift_image(left, p) computed beforehand (tuning reuses it).
+Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Params& p,
+              const cv::Mat* filtered = nullptr);
+
+/// The mean-shift filtered image refine() segments (depends on segmentation, ms_*, texture_window,
+/// texture_gain only).
+cv::Mat mean_shift_image(const cv::Mat& left, const Params& p);
 
 /// Colour picture of a label image (label 0 black), colours from a fixed hash of the label.
 cv::Mat label_picture(const cv::Mat& labels);
