@@ -374,6 +374,230 @@ TEST(Refine, DeterministicAndDebugImagesConsistent) {
   for (int i = 0; i < f.w * f.h; ++i) ASSERT_NEAR(c.disp[i], a.disp[i], 2);
 }
 
+// ---- guard rails (docs/refine.md "Guard rails") ----------------------------------------------------
+
+// One colour everywhere (a single segment) over a w x h frame; the true disparity is truth(x, y).  Of
+// the pixels, 12% are LR-invalid (their final word is the pipeline's background fill of the row,
+// docs/fixed_point.md s9), 18% valid but not confident (70% of them within 1 px of the truth, the
+// rest anywhere), 3% confident outliers (anywhere), the rest confident and right.  `trusted_value`
+// replaces the value of the confident right pixels (the pipeline seeing a surface the truth does not have).
+template <class Truth, class Trusted>
+Frame one_colour_frame(uint64_t s, Truth truth, Trusted trusted_value) {
+  Frame f;
+  std::mt19937_64 g(s);
+  std::uniform_int_distribution<int> noise(-5, 5), pct(0, 99), conf_lo(0, 99), conf_hi(100, 255), wrong(0, 16 * 31);
+  f.left.create(f.h, f.w, CV_8UC3);
+  const size_t n = static_cast<size_t>(f.w) * f.h;
+  f.hw.disp.resize(n);
+  f.hw.unfilled.resize(n);
+  f.hw.conf.resize(n);
+  f.doubtful.assign(n, 0);
+  for (int y = 0; y < f.h; ++y)
+    for (int x = 0; x < f.w; ++x) {
+      cv::Vec3b c;
+      for (int k = 0; k < 3; ++k) c[k] = cv::saturate_cast<uint8_t>(120 + noise(g));
+      f.left.at<cv::Vec3b>(y, x) = c;
+      const size_t i = static_cast<size_t>(y) * f.w + x;
+      const int r = pct(g);
+      if (r < 12) {
+        f.hw.unfilled[i] = refine::kInvalid;
+        f.hw.disp[i] = static_cast<uint16_t>(wrong(g));
+        f.hw.conf[i] = static_cast<uint16_t>(conf_hi(g));
+        f.doubtful[i] = 1;
+      } else if (r < 30) {
+        const double t = truth(x, y) + (pct(g) - 49.5) / 50.0;
+        f.hw.unfilled[i] = f.hw.disp[i] = pct(g) < 70 ? static_cast<uint16_t>(std::lround(16 * t)) : static_cast<uint16_t>(wrong(g));
+        f.hw.conf[i] = static_cast<uint16_t>(conf_lo(g));
+        f.doubtful[i] = 1;
+      } else if (r < 33) {
+        f.hw.unfilled[i] = f.hw.disp[i] = static_cast<uint16_t>(wrong(g));
+        f.hw.conf[i] = static_cast<uint16_t>(conf_hi(g));
+      } else {
+        f.hw.unfilled[i] = f.hw.disp[i] = static_cast<uint16_t>(std::lround(16 * trusted_value(x, y, truth(x, y))));
+        f.hw.conf[i] = static_cast<uint16_t>(conf_hi(g));
+      }
+    }
+  // the background fill: the smaller of the nearest valid words left and right in the row
+  for (int y = 0; y < f.h; ++y)
+    for (int x = 0; x < f.w; ++x) {
+      const size_t i = static_cast<size_t>(y) * f.w + x;
+      if (f.hw.unfilled[i] != refine::kInvalid) continue;
+      uint16_t v = refine::kInvalid;
+      for (int xx = x - 1; xx >= 0; --xx)
+        if (f.hw.unfilled[static_cast<size_t>(y) * f.w + xx] != refine::kInvalid) {
+          v = f.hw.unfilled[static_cast<size_t>(y) * f.w + xx];
+          break;
+        }
+      for (int xx = x + 1; xx < f.w; ++xx)
+        if (f.hw.unfilled[static_cast<size_t>(y) * f.w + xx] != refine::kInvalid) {
+          v = std::min(v, f.hw.unfilled[static_cast<size_t>(y) * f.w + xx]);
+          break;
+        }
+      f.hw.disp[i] = v;
+    }
+  return f;
+}
+
+double wall(int x, int y) { return 10 + 0.03 * x + 0.01 * y; }
+bool in_box(int x, int y) { return x >= 24 && x < 64 && y >= 16 && y < 48; }  // 40 x 32 of 96 x 64
+
+// Guard rail 1 fires: a foreground box (d = 22) in front of a wall of the same colour is one colour
+// segment; the wall's plane explains 80% of the support, so without the split it replaces the box's
+// doubtful pixels.  With split_jump the segment is divided at the jump and the box gets its own plane.
+TEST(RefineGuardSplit, SegmentAcrossADepthJumpIsSplit) {
+  const uint64_t s = seed();
+  auto truth = [](int x, int y) { return in_box(x, y) ? 22.0 : wall(x, y); };
+  const Frame f = one_colour_frame(s, truth, [](int, int, double t) { return t; });
+  refine::Params p = synthetic_params();
+  p.ensemble = 1;
+  const refine::Result off = refine::refine(f.left, f.hw, f.num_disp, p);
+  p.split_jump = 2;
+  const refine::Result on = refine::refine(f.left, f.hw, f.num_disp, p);
+  EXPECT_EQ(off.stats.segments, 1) << "(CSGM_SEED=" << s << ")";
+  EXPECT_EQ(off.stats.split_segments, 0);
+  EXPECT_EQ(on.stats.split_segments, 1);
+  EXPECT_EQ(on.stats.segments, 2);
+  int box_doubtful = 0, wrong_off = 0, right_on = 0;
+  for (int y = 19; y < 45; ++y)
+    for (int x = 27; x < 61; ++x) {  // the box, 3 px inside its edge
+      const size_t i = static_cast<size_t>(y) * f.w + x;
+      if (!f.doubtful[i]) continue;
+      ++box_doubtful;
+      wrong_off += off.replaced.data[i] && std::abs(off.disp[i] / 16.0 - 22.0) > 2;
+      right_on += on.replaced.data[i] && std::abs(on.disp[i] / 16.0 - 22.0) < 0.25;
+    }
+  ASSERT_GT(box_doubtful, 100);
+  EXPECT_GT(wrong_off, 0.9 * box_doubtful) << "without the split the wall's plane is written into the box";
+  EXPECT_GT(right_on, 0.85 * box_doubtful) << "(CSGM_SEED=" << s << ")";
+  // the wall away from the box (farther than the 16 px within which a pixel may choose between the
+  // parts) keeps the wall's plane
+  for (int y = 0; y < f.h; ++y)
+    for (int x = 0; x < 8; ++x) {
+      const size_t i = static_cast<size_t>(y) * f.w + x;
+      if (on.replaced.data[i]) {
+        ASSERT_NEAR(on.disp[i] / 16.0, wall(x, y), 0.25) << "at (" << x << ", " << y << ")";
+      }
+    }
+}
+
+// Guard rail 1 does not fire on one slanted surface with noise and isolated confident outliers: no
+// segment is split and the words are those without the rail.
+TEST(RefineGuardSplit, OneSurfaceIsNotSplit) {
+  const uint64_t s = seed();
+  const Frame f = one_colour_frame(s, [](int x, int y) { return wall(x, y); }, [](int, int, double t) { return t; });
+  refine::Params p = synthetic_params();
+  const refine::Result off = refine::refine(f.left, f.hw, f.num_disp, p);
+  p.split_jump = 2;
+  const refine::Result on = refine::refine(f.left, f.hw, f.num_disp, p);
+  EXPECT_EQ(on.stats.split_segments, 0) << "(CSGM_SEED=" << s << ")";
+  EXPECT_EQ(on.disp, off.disp);
+  EXPECT_GT(on.stats.replaced, 0.95 * on.stats.doubtful);
+}
+
+// Guard rail 2 fires: in one corner of a wall the pipeline's confident pixels sit 6 px in front of the
+// wall (9% of the support: the plane is accepted, the split rail is off).  The wall's plane disagrees
+// with them, so the corner's doubtful pixels keep the pipeline's value; elsewhere the plane is written.
+TEST(RefineGuardLocal, PlaneThatDisagreesNearThePixelIsNotWritten) {
+  const uint64_t s = seed();
+  auto corner = [](int x, int y) { return x < 24 && y < 24; };
+  const Frame f = one_colour_frame(s, [](int x, int y) { return wall(x, y); },
+                                   [&](int x, int y, double t) { return corner(x, y) ? t + 6 : t; });
+  refine::Params p = synthetic_params();
+  p.ensemble = 1;
+  const refine::Result off = refine::refine(f.left, f.hw, f.num_disp, p);
+  p.local_radius = 8;
+  p.local_agree = 0.5;
+  const refine::Result on = refine::refine(f.left, f.hw, f.num_disp, p);
+  ASSERT_EQ(off.stats.planes, 1) << "(CSGM_SEED=" << s << ")";
+  int inner = 0, kept = 0, replaced_off = 0;
+  for (int y = 0; y < 14; ++y)
+    for (int x = 0; x < 14; ++x) {  // 10 px inside the corner's edges: every trusted pixel near is the corner's
+      const size_t i = static_cast<size_t>(y) * f.w + x;
+      if (!f.doubtful[i]) continue;
+      ++inner;
+      replaced_off += off.replaced.data[i] != 0;
+      if (!on.replaced.data[i]) {
+        ++kept;
+        ASSERT_EQ(on.disp[i], f.hw.disp[i]) << "a refused plane keeps the pipeline's value, at (" << x << ", " << y << ")";
+      }
+    }
+  ASSERT_GT(inner, 20);
+  EXPECT_EQ(replaced_off, inner) << "without the rail the wall's plane is written into the corner";
+  EXPECT_EQ(kept, inner) << "(CSGM_SEED=" << s << ")";
+  EXPECT_GE(on.stats.local_rejected, kept);
+  // away from the corner the wall's plane is still written
+  for (int y = 34; y < f.h; ++y)
+    for (int x = 34; x < f.w; ++x) {
+      const size_t i = static_cast<size_t>(y) * f.w + x;
+      if (f.doubtful[i]) {
+        ASSERT_EQ(on.replaced.data[i], 255) << "at (" << x << ", " << y << ") (CSGM_SEED=" << s << ")";
+      }
+    }
+}
+
+// Guard rail 2 does not fire where the confident pixels agree with the plane (3% outliers): the same
+// pixels are replaced with the same words as without it.
+TEST(RefineGuardLocal, AgreeingPlaneIsWritten) {
+  const uint64_t s = seed();
+  const Frame f = make_frame(s, 100);
+  refine::Params p = synthetic_params();
+  const refine::Result off = refine::refine(f.left, f.hw, f.num_disp, p);
+  p.local_radius = 8;
+  const refine::Result on = refine::refine(f.left, f.hw, f.num_disp, p);
+  int differ = 0;
+  for (size_t i = 0; i < on.disp.size(); ++i) differ += on.disp[i] != off.disp[i];
+  // (next to the colour edge a window may hold mostly the other half's pixels of the wandering border)
+  EXPECT_LE(differ, 0.01 * off.stats.replaced) << "(CSGM_SEED=" << s << ")";
+  EXPECT_LE(on.stats.local_rejected, 0.01 * off.stats.replaced);
+}
+
+// Guard rail 3 fires: a frame whose confidence is low almost everywhere (80% of the valid pixels
+// under 100, as in a textureless scene) does not make 80% of its pixels doubtful: the frame's
+// threshold drops until at most doubt_share of the valid pixels are below it.
+TEST(RefineGuardShare, LowConfidenceFrameLowersItsThreshold) {
+  const uint64_t s = seed();
+  Frame f = make_frame(s, 100);
+  std::mt19937_64 g(s + 1);
+  std::uniform_int_distribution<int> pct(0, 99), lo(20, 99);
+  long valid = 0;
+  for (size_t i = 0; i < f.hw.conf.size(); ++i) {
+    if (f.hw.unfilled[i] == refine::kInvalid) continue;
+    ++valid;
+    if (pct(g) < 80) f.hw.conf[i] = static_cast<uint16_t>(lo(g));
+  }
+  refine::Params p = synthetic_params();
+  p.doubt_share = 0.3;
+  const refine::Result r = refine::refine(f.left, f.hw, f.num_disp, p);
+  const int t = r.stats.conf_threshold;
+  EXPECT_LT(t, 100) << "(CSGM_SEED=" << s << ")";
+  long below = 0, below_next = 0, doubtful_valid = 0;
+  for (size_t i = 0; i < f.hw.conf.size(); ++i) {
+    if (f.hw.unfilled[i] == refine::kInvalid) continue;
+    below += f.hw.conf[i] < t;
+    below_next += f.hw.conf[i] < t + 1;
+    doubtful_valid += r.doubtful.data[i] != 0;
+  }
+  EXPECT_LE(below, 0.3 * valid);
+  EXPECT_GT(below_next, 0.3 * valid) << "the threshold is the largest one within the share";
+  EXPECT_EQ(doubtful_valid, below);
+  // without the rail the fixed threshold of 100 applies
+  p.doubt_share = 1;
+  EXPECT_EQ(refine::refine(f.left, f.hw, f.num_disp, p).stats.conf_threshold, 100);
+}
+
+// Guard rail 3 does not fire on a frame whose low-confidence share (18% of the valid pixels) is
+// within doubt_share: the threshold stays conf_threshold and the words are the same.
+TEST(RefineGuardShare, OrdinaryFrameKeepsItsThreshold) {
+  const uint64_t s = seed();
+  const Frame f = make_frame(s, 100);
+  refine::Params p = synthetic_params();
+  const refine::Result fixed = refine::refine(f.left, f.hw, f.num_disp, p);
+  p.doubt_share = 0.3;
+  const refine::Result adaptive = refine::refine(f.left, f.hw, f.num_disp, p);
+  EXPECT_EQ(adaptive.stats.conf_threshold, 100) << "(CSGM_SEED=" << s << ")";
+  EXPECT_EQ(adaptive.disp, fixed.disp);
+}
+
 // ---- parameters --------------------------------------------------------------------------------
 
 TEST(RefineParams, DefaultsAreValid) { EXPECT_EQ(refine::validate(refine::Params{}), ""); }
@@ -389,7 +613,9 @@ TEST(RefineParams, OutOfRangeValuesAreNamed) {
                        Bad{"min_support", "2", "[3,"}, Bad{"min_inlier_ratio", "1.5", "[0, 1]"},
                        Bad{"inlier_threshold", "-1", "(0, 64]"}, Bad{"max_slant", "nan", "[0, 16]"},
                        Bad{"segmentation", "graph", "color or texture"}, Bad{"replace_untextured", "maybe", "true or false"},
-                       Bad{"seed", "-3", "[0, 4294967295]"}, Bad{"ransac_iterations", "ten", "[1, 100000]"}}) {
+                       Bad{"seed", "-3", "[0, 4294967295]"}, Bad{"ransac_iterations", "ten", "[1, 100000]"},
+                       Bad{"doubt_share", "1.5", "[0, 1]"}, Bad{"split_jump", "-1", "[0, 64]"},
+                       Bad{"local_radius", "65", "[0, 64]"}, Bad{"local_agree", "2", "[0, 1]"}}) {
     refine::Params p;
     const std::string m = refine::set_value(p, b.key, b.value);
     EXPECT_NE(m.find(b.key), std::string::npos) << m;

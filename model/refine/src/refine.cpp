@@ -58,11 +58,14 @@ int frame_conf_threshold(const FrameResult& hw, const Params& p) {
 // at most split_jump; a component is a surface when it alone has the support a segment needs for a
 // plane (min_support and min_support_ratio of the segment).  A segment with two or more surfaces is
 // divided: every pixel goes to the surface nearest to it inside the segment (breadth first,
-// 4-connected, ties to the lower surface).  The first surface keeps the label, the others get new
-// ones.  Returns the new number of labels; *split counts the segments divided.
+// 4-connected, ties to the lower surface); that decides which trusted pixels support which plane.
+// The first surface keeps the label, the others get new ones.  Returns the new number of labels;
+// *split counts the segments divided; group[l] is the label l had before (group[l] == l: not divided).
 int split_at_jumps(cv::Mat& labels, int ns, const std::vector<char>& trusted, const std::vector<float>& dsup,
-                   const Params& p, int* split) {
+                   const Params& p, int* split, std::vector<int>& group) {
   *split = 0;
+  group.resize(ns + 1);
+  for (int l = 0; l <= ns; ++l) group[l] = l;
   if (p.split_jump <= 0) return ns;
   const int w = labels.cols, h = labels.rows;
   const size_t n = static_cast<size_t>(w) * h;
@@ -110,7 +113,10 @@ int split_at_jumps(cv::Mat& labels, int ns, const std::vector<char>& trusted, co
     if (surfaces[s].size() < 2) continue;
     ++*split;
     any = true;
-    for (size_t k = 0; k < surfaces[s].size(); ++k) new_label_of_root[surfaces[s][k]] = k == 0 ? s : ++next;
+    for (size_t k = 0; k < surfaces[s].size(); ++k) {
+      new_label_of_root[surfaces[s][k]] = k == 0 ? s : ++next;
+      if (k > 0) group.push_back(s);
+    }
   }
   if (!any) return ns;
   // breadth first from every surface pixel of the divided segments at once
@@ -274,7 +280,10 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
     for (size_t i = 0; i < n; ++i)
       if (trusted[i]) dsup[i] = static_cast<float>(p.support_from_final ? hw.disp[i] : hw.unfilled[i]) / 16.0f;
     int split = 0;
-    ns = split_at_jumps(labels, ns, trusted, dsup, p, &split);
+    std::vector<int> group;
+    ns = split_at_jumps(labels, ns, trusted, dsup, p, &split, group);
+    std::vector<std::vector<int>> parts(ns + 1);  // the labels a divided segment became
+    for (int l = 1; l <= ns; ++l) parts[group[l]].push_back(l);
     st.ms_regions += ms_since(tm);
 
     // support per segment: the trusted pixels' words of the final map (3x3 median) or of the
@@ -318,19 +327,25 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
       }
     }
     // the trusted pixels of segment `lab` in the window of local_radius around (x, y) (sampled every
-    // local_radius / 4 pixels): at least one, and at least local_agree of them agree with the plane
-    const int lr = p.local_radius, step = std::max(1, lr / 4);
+    // local_radius / 4 pixels; none there: twice and four times the radius): at least local_agree of
+    // them agree with the plane.  With none within four times the radius there is nothing local to
+    // disagree, and the segment's plane stands.
+    const int lr = p.local_radius;
     const int* lab0 = labels.ptr<int>(0);
     auto locally_agrees = [&](int x, int y, int lab) {
-      int near = 0, agree = 0;
-      for (int yy = std::max(0, y - lr); yy <= std::min(h - 1, y + lr); yy += step)
-        for (int xx = std::max(0, x - lr); xx <= std::min(w - 1, x + lr); xx += step) {
-          const size_t j = static_cast<size_t>(yy) * w + xx;
-          if (lab0[j] != lab || !trusted[j]) continue;
-          ++near;
-          agree += agrees[j];
-        }
-      return near > 0 && double(agree) >= p.local_agree * near;
+      for (int r = lr; r <= 4 * lr; r *= 2) {
+        const int step = std::max(1, r / 4);
+        int near = 0, agree = 0;
+        for (int yy = std::max(0, y - r); yy <= std::min(h - 1, y + r); yy += step)
+          for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r); xx += step) {
+            const size_t j = static_cast<size_t>(yy) * w + xx;
+            if (lab0[j] != lab || !trusted[j]) continue;
+            ++near;
+            agree += agrees[j];
+          }
+        if (near > 0) return double(agree) >= p.local_agree * near;
+      }
+      return true;
     };
     // the plane disparity of every doubtful pixel whose segment has an accepted plane that lies in
     // [0, num_disp - 1] there and (guard rail 2) agrees with the trusted pixels near it (NaN elsewhere:
@@ -342,10 +357,28 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
       const int* l = labels.ptr<int>(y);
       for (int x = 0; x < w; ++x) {
         const size_t i = static_cast<size_t>(y) * w + x;
-        if (!res.doubtful.data[i] || l[x] == 0 || fits[l[x]].status != FitStatus::Ok) continue;
-        const double d = fits[l[x]].plane.at(x, y);
+        if (!res.doubtful.data[i] || l[x] == 0) continue;
+        int lab = l[x];
+        // a pixel of a divided segment takes, of the parts with trusted pixels near it (within
+        // 16 px), the one whose plane is closest to the pipeline's own value there (an occluded
+        // pixel's filled value is the background's); by default the part it was assigned to
+        if (parts[group[lab]].size() > 1 && hw.disp[i] != kInvalid) {
+          const double v = hw.disp[i] / 16.0;
+          double best = fits[lab].status == FitStatus::Ok ? std::abs(fits[lab].plane.at(x, y) - v) : 1e9;
+          const int g = group[lab], own = lab;
+          for (int yy = std::max(0, y - 16); yy <= std::min(h - 1, y + 16); yy += 4)
+            for (int xx = std::max(0, x - 16); xx <= std::min(w - 1, x + 16); xx += 4) {
+              const size_t j = static_cast<size_t>(yy) * w + xx;
+              const int c = lab0[j];
+              if (!trusted[j] || c == own || c <= 0 || group[c] != g || fits[c].status != FitStatus::Ok) continue;
+              const double e = std::abs(fits[c].plane.at(x, y) - v);
+              if (e < best) best = e, lab = c;
+            }
+        }
+        if (fits[lab].status != FitStatus::Ok) continue;
+        const double d = fits[lab].plane.at(x, y);
         if (!(d >= 0 && d <= dmax)) continue;
-        if (lr > 0 && !locally_agrees(x, y, l[x])) {
+        if (lr > 0 && !locally_agrees(x, y, lab)) {
           ++rejected;
           continue;
         }
