@@ -54,7 +54,7 @@ int frame_conf_threshold(const FrameResult& hw, const Params& p) {
 }
 
 // Guard rail 1: split the segments of `labels` (1..ns) where the trusted disparities jump.  Trusted
-// pixels of one segment at most 2 px apart (5x5 window) are connected when their disparities differ by
+// pixels (with a complete search range) of one segment at most 2 px apart (5x5 window) are connected when their disparities differ by
 // at most split_jump; a component is a surface when it alone has the support a segment needs for a
 // plane (min_support and min_support_ratio of the segment).  A segment with two or more surfaces is
 // divided: every pixel goes to the surface nearest to it inside the segment (breadth first,
@@ -62,7 +62,7 @@ int frame_conf_threshold(const FrameResult& hw, const Params& p) {
 // The first surface keeps the label, the others get new ones.  Returns the new number of labels;
 // *split counts the segments divided; group[l] is the label l had before (group[l] == l: not divided).
 int split_at_jumps(cv::Mat& labels, int ns, const std::vector<char>& trusted, const std::vector<float>& dsup,
-                   const Params& p, int* split, std::vector<int>& group) {
+                   int num_disp, const Params& p, int* split, std::vector<int>& group, std::vector<char>& not_support) {
   *split = 0;
   group.resize(ns + 1);
   for (int l = 0; l <= ns; ++l) group[l] = l;
@@ -70,9 +70,11 @@ int split_at_jumps(cv::Mat& labels, int ns, const std::vector<char>& trusted, co
   const int w = labels.cols, h = labels.rows;
   const size_t n = static_cast<size_t>(w) * h;
   const int* lab = labels.ptr<int>(0);
+  // only pixels whose search range the image border did not cut (x >= num_disp - 1) form surfaces:
+  // left of that, the right view may not see the pixel at all and a confident word can be wrong
   std::vector<int> parent(n, -1);
   for (size_t i = 0; i < n; ++i)
-    if (trusted[i] && lab[i] > 0) parent[i] = static_cast<int>(i);
+    if (trusted[i] && lab[i] > 0 && static_cast<int>(i % w) >= num_disp - 1) parent[i] = static_cast<int>(i);
   auto root = [&](int i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
@@ -131,9 +133,14 @@ int split_at_jumps(cv::Mat& labels, int ns, const std::vector<char>& trusted, co
     for (int j : nb)
       if (j >= 0 && sub[j] < 0 && lab[j] == lab[i] && surfaces[lab[j]].size() >= 2) sub[j] = sub[i], queue.push_back(j);
   }
+  // in a divided segment only the surfaces support the planes of its parts (not the trusted pixels
+  // of small components or left of num_disp - 1, whichever part they fall in)
   int* out = labels.ptr<int>(0);
   for (size_t i = 0; i < n; ++i)
-    if (sub[i] > 0) out[i] = sub[i];
+    if (sub[i] > 0) {
+      out[i] = sub[i];
+      if (trusted[i] && (parent[i] < 0 || new_label_of_root[root(static_cast<int>(i))] == 0)) not_support[i] = 1;
+    }
   return next;
 }
 
@@ -281,7 +288,10 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
       if (trusted[i]) dsup[i] = static_cast<float>(p.support_from_final ? hw.disp[i] : hw.unfilled[i]) / 16.0f;
     int split = 0;
     std::vector<int> group;
-    ns = split_at_jumps(labels, ns, trusted, dsup, p, &split, group);
+    std::vector<char> not_support(n, 0);
+    const int ns_orig = ns;
+    const cv::Mat labels_orig = p.split_jump > 0 ? labels.clone() : labels;
+    ns = split_at_jumps(labels, ns, trusted, dsup, num_disp, p, &split, group, not_support);
     std::vector<std::vector<int>> parts(ns + 1);  // the labels a divided segment became
     for (int l = 1; l <= ns; ++l) parts[group[l]].push_back(l);
     st.ms_regions += ms_since(tm);
@@ -295,7 +305,7 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
       for (int x = 0; x < w; ++x) {
         const size_t i = static_cast<size_t>(y) * w + x;
         ++seg_size[l[x]];
-        if (l[x] > 0 && trusted[i]) {
+        if (l[x] > 0 && trusted[i] && !not_support[i]) {
           sx[l[x]].push_back(static_cast<float>(x));
           sy[l[x]].push_back(static_cast<float>(y));
           sd[l[x]].push_back(dsup[i]);
@@ -313,35 +323,48 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
         fits[s] = fit_plane(sx[s], sy[s], sd[s], p, p.seed + static_cast<uint32_t>(s));
       }
     }
-    // guard rail 2 (local_radius > 0): which trusted pixels agree with their segment's plane
-    std::vector<char> agrees;
-    if (p.local_radius > 0) {
-      agrees.assign(n, 0);
-      for (int y = 0; y < h; ++y) {
-        const int* l = labels.ptr<int>(y);
-        for (int x = 0; x < w; ++x) {
-          const size_t i = static_cast<size_t>(y) * w + x;
-          if (trusted[i] && l[x] > 0 && fits[l[x]].status == FitStatus::Ok)
-            agrees[i] = std::abs(dsup[i] - fits[l[x]].plane.at(x, y)) <= p.inlier_threshold;
-        }
+    // a divided segment keeps its whole plane too (all its trusted pixels, as without the split): it
+    // applies where no surface of the segment is near
+    std::vector<FitResult> whole(ns_orig + 1);
+    for (int g = 1; g <= ns_orig; ++g) whole[g].status = FitStatus::Ignored;
+    if (split > 0) {
+      std::vector<std::vector<float>> wx(ns_orig + 1), wy(ns_orig + 1), wd(ns_orig + 1);
+      std::vector<int> wsize(ns_orig + 1, 0);
+      const int* o = labels_orig.ptr<int>(0);
+      for (size_t i = 0; i < n; ++i) {
+        const int g = o[i];
+        if (g <= 0 || parts[g].size() < 2) continue;
+        ++wsize[g];
+        if (trusted[i]) wx[g].push_back(float(i % w)), wy[g].push_back(float(i / w)), wd[g].push_back(dsup[i]);
+      }
+      for (int g = 1; g <= ns_orig; ++g) {
+        if (parts[g].size() < 2) continue;
+        const int sup = static_cast<int>(wx[g].size());
+        if (sup < p.min_support || double(sup) < p.min_support_ratio * wsize[g]) whole[g].status = FitStatus::TooLittleSupport;
+        else whole[g] = fit_plane(wx[g], wy[g], wd[g], p, p.seed + static_cast<uint32_t>(g));
       }
     }
-    // the trusted pixels of segment `lab` in the window of local_radius around (x, y) (sampled every
-    // local_radius / 4 pixels; none there: twice and four times the radius): at least local_agree of
-    // them agree with the plane.  With none within four times the radius there is nothing local to
-    // disagree, and the segment's plane stands.
+    // guard rail 2 (local_radius > 0): the trusted pixels of the segment (label `lab`, or with
+    // whole-segment planes every pixel of original segment `g`) in the window of local_radius around
+    // (x, y), sampled every local_radius / 4 pixels (none there: twice and four times the radius): at
+    // least local_agree of them are within inlier_threshold of the plane.  A trusted pixel the plane
+    // puts out of the right view (x < d) cannot confirm or refute it; with none within four times the
+    // radius there is nothing local to disagree, and the segment's plane stands.
     const int lr = p.local_radius;
     const int* lab0 = labels.ptr<int>(0);
-    auto locally_agrees = [&](int x, int y, int lab) {
+    const int* orig0 = labels_orig.ptr<int>(0);
+    auto locally_agrees = [&](int x, int y, const Plane& pl, int lab, int g) {
       for (int r = lr; r <= 4 * lr; r *= 2) {
         const int step = std::max(1, r / 4);
         int near = 0, agree = 0;
         for (int yy = std::max(0, y - r); yy <= std::min(h - 1, y + r); yy += step)
           for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r); xx += step) {
             const size_t j = static_cast<size_t>(yy) * w + xx;
-            if (lab0[j] != lab || !trusted[j]) continue;
+            if (!trusted[j] || (lab > 0 ? lab0[j] != lab : orig0[j] != g)) continue;
+            const double dj = pl.at(xx, yy);
+            if (xx < dj) continue;
             ++near;
-            agree += agrees[j];
+            agree += std::abs(dsup[j] - dj) <= p.inlier_threshold;
           }
         if (near > 0) return double(agree) >= p.local_agree * near;
       }
@@ -359,26 +382,29 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
         const size_t i = static_cast<size_t>(y) * w + x;
         if (!res.doubtful.data[i] || l[x] == 0) continue;
         int lab = l[x];
-        // a pixel of a divided segment takes, of the parts with trusted pixels near it (within
-        // 16 px), the one whose plane is closest to the pipeline's own value there (an occluded
-        // pixel's filled value is the background's); by default the part it was assigned to
-        if (parts[group[lab]].size() > 1 && hw.disp[i] != kInvalid) {
-          const double v = hw.disp[i] / 16.0;
-          double best = fits[lab].status == FitStatus::Ok ? std::abs(fits[lab].plane.at(x, y) - v) : 1e9;
-          const int g = group[lab], own = lab;
+        const FitResult* fr = &fits[lab];
+        const int g = group[lab];
+        if (parts[g].size() > 1) {
+          // a pixel of a divided segment: of the parts with surface pixels within 16 px, the one whose
+          // plane is closest to the pipeline's own value there (an occluded pixel's filled value is the
+          // background's); no surface near: the whole segment's plane
+          fr = nullptr;
+          double best = 1e9;
+          const double v = hw.disp[i] == kInvalid ? -1e9 : hw.disp[i] / 16.0;
           for (int yy = std::max(0, y - 16); yy <= std::min(h - 1, y + 16); yy += 4)
             for (int xx = std::max(0, x - 16); xx <= std::min(w - 1, x + 16); xx += 4) {
               const size_t j = static_cast<size_t>(yy) * w + xx;
               const int c = lab0[j];
-              if (!trusted[j] || c == own || c <= 0 || group[c] != g || fits[c].status != FitStatus::Ok) continue;
+              if (!trusted[j] || not_support[j] || c <= 0 || group[c] != g || fits[c].status != FitStatus::Ok) continue;
               const double e = std::abs(fits[c].plane.at(x, y) - v);
-              if (e < best) best = e, lab = c;
+              if (e < best) best = e, lab = c, fr = &fits[c];
             }
+          if (!fr) fr = &whole[g], lab = 0;
         }
-        if (fits[lab].status != FitStatus::Ok) continue;
-        const double d = fits[lab].plane.at(x, y);
+        if (fr->status != FitStatus::Ok) continue;
+        const double d = fr->plane.at(x, y);
         if (!(d >= 0 && d <= dmax)) continue;
-        if (lr > 0 && !locally_agrees(x, y, lab)) {
+        if (lr > 0 && !locally_agrees(x, y, fr->plane, lab, g)) {
           ++rejected;
           continue;
         }
