@@ -81,6 +81,9 @@ nlohmann::ordered_json refine_json(const RefineSetup& s, const RefineRun& r) {
   j["planes"] = st.planes;
   j["doubtful_pixels"] = st.doubtful;
   j["replaced_pixels"] = st.replaced;
+  j["conf_threshold_frame"] = st.conf_threshold;
+  j["split_segments"] = st.split_segments;
+  j["local_rejected_pixels"] = st.local_rejected;
   nlohmann::ordered_json fs;
   for (int k = 0; k < 7; ++k) fs[refine::fit_status_name(static_cast<refine::FitStatus>(k))] = st.fit_status[k];
   j["segment_status"] = fs;

@@ -18,6 +18,11 @@
 //                          on every pair once; for each pair the combination that is best on the other
 //                          pairs (objective below) is scored on it.  Prints the per-pair table (pipeline,
 //                          tuned on all, cross-validated) and the means per --data folder.
+//   --check                with --loo: fail (exit 1, naming the row) when a row's cross-validated figure
+//                          is more than 0.3 above the pipeline's, or a target below is missed;
+//                          a --data folder that does not exist: "SKIPPED" and exit 77
+//   --target-mean I=V      with --check: the cross-validated mean of --data folder I (0, 1, ...) <= V
+//   --target-gain I=V      with --check: ... at least V below the pipeline's mean
 //   --figures DIR          docs/figures/refine_*.png of the first pair (half size)
 //   --out DIR              per pair: maps, debug images and overview.png (maps / error pictures)
 // Objective of --loo (lower is better), over the pairs tuned on: the mean over pairs of the change of
@@ -141,6 +146,13 @@ int main(int argc, char** argv) {
   std::vector<std::string> datas, sets, rsets;
   int threads = 1;
   std::string grid, loo, figures;
+  bool check = false;
+  std::vector<std::pair<int, double>> target_mean, target_gain;
+  auto parse_target = [](const std::string& v) {
+    const auto eq = v.find('=');
+    if (eq == std::string::npos) die("--target-* needs I=V: " + v);
+    return std::make_pair(std::stoi(v.substr(0, eq)), std::stod(v.substr(eq + 1)));
+  };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto val = [&]() -> std::string {
@@ -159,6 +171,9 @@ int main(int argc, char** argv) {
     else if (a == "--grid") grid = val();
     else if (a == "--loo") loo = val();
     else if (a == "--figures") figures = val();
+    else if (a == "--check") check = true;
+    else if (a == "--target-mean") target_mean.push_back(parse_target(val()));
+    else if (a == "--target-gain") target_gain.push_back(parse_target(val()));
     else die("unknown option " + a);
   }
   if (datas.empty()) die("--data DIR is required");
@@ -199,7 +214,13 @@ int main(int argc, char** argv) {
     if (!engine) die("no configuration " + cfg_name);
     const ConfigInfo& cfg = engine->config();
     std::vector<fs::path> dirs;
-    if (!fs::is_directory(data)) die("no folder " + data);
+    if (!fs::is_directory(data)) {
+      if (check) {
+        std::cout << "SKIPPED: no dataset folder " << data << std::endl;
+        return 77;
+      }
+      die("no folder " + data);
+    }
     for (const auto& e : fs::recursive_directory_iterator(data))
       if (e.is_regular_file() && e.path().filename() == "info.txt") dirs.push_back(e.path().parent_path());
     std::sort(dirs.begin(), dirs.end());
@@ -579,11 +600,31 @@ int main(int argc, char** argv) {
       std::printf("mean %-24s pipeline %.2f  tuned on all %.2f  cross-validated %.2f\n", group_names[g].c_str(), mh[g], ma[g],
                   mc[g]);
     std::printf("largest rise of a row (cross-validated): %+.2f\n", worst);
+    int failed = 0;
+    if (check) {
+      for (size_t r = 0; r < hw_rows.size(); ++r)
+        if (cv_rows[r].s.bad1() > hw_rows[r].s.bad1() + 0.3) {
+          std::printf("FAIL: %s %s: cross-validated %.2f is more than 0.3 above the pipeline's %.2f\n", hw_rows[r].pair.c_str(),
+                      hw_rows[r].mask.c_str(), cv_rows[r].s.bad1(), hw_rows[r].s.bad1());
+          ++failed;
+        }
+      for (const auto& [g, v] : target_mean) {
+        if (g < 0 || g >= static_cast<int>(ng)) die("--target-mean: no --data folder " + std::to_string(g));
+        if (mc[g] > v) std::printf("FAIL: %s: cross-validated mean %.2f above the target %.2f\n", group_names[g].c_str(), mc[g], v), ++failed;
+      }
+      for (const auto& [g, v] : target_gain) {
+        if (g < 0 || g >= static_cast<int>(ng)) die("--target-gain: no --data folder " + std::to_string(g));
+        if (mh[g] - mc[g] < v)
+          std::printf("FAIL: %s: cross-validated mean %.2f is less than %.2f below the pipeline's %.2f\n", group_names[g].c_str(),
+                      mc[g], v, mh[g]), ++failed;
+      }
+      std::printf("%s\n", failed ? "check FAILED" : "check passed");
+    }
     double cv_ms = 0;
     for (size_t pk = 0; pk < pairs.size(); ++pk) cv_ms += ms_of[chosen[pk]];
     std::printf("time per frame (mean): pipeline model %.1f ms, refinement %.1f ms (tuned on all), %.1f ms (cv choices)\n",
                 hw_ms / pairs.size(), ms_of[best_all], cv_ms / pairs.size());
-    return 0;
+    return failed ? 1 : 0;
   }
 
   if (!figures.empty()) {

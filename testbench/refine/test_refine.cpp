@@ -229,6 +229,8 @@ Frame make_frame(uint64_t s, int conf_threshold) {
 refine::Params synthetic_params() {
   refine::Params p;
   p.texture_threshold = 0;         // texture is not what this test is about
+  p.doubt_share = 1;               // nor the frame's threshold (18% of the valid pixels are not
+                                   // confident here, more than real frames have; RefineGuardShare.*)
   return p;
 }
 
@@ -450,6 +452,8 @@ TEST(RefineGuardSplit, SegmentAcrossADepthJumpIsSplit) {
   const Frame f = one_colour_frame(s, truth, [](int, int, double t) { return t; });
   refine::Params p = synthetic_params();
   p.ensemble = 1;
+  p.local_radius = 0;  // this rail alone
+  p.split_jump = 0;
   const refine::Result off = refine::refine(f.left, f.hw, f.num_disp, p);
   p.split_jump = 2;
   const refine::Result on = refine::refine(f.left, f.hw, f.num_disp, p);
@@ -457,18 +461,24 @@ TEST(RefineGuardSplit, SegmentAcrossADepthJumpIsSplit) {
   EXPECT_EQ(off.stats.split_segments, 0);
   EXPECT_EQ(on.stats.split_segments, 1);
   EXPECT_EQ(on.stats.segments, 2);
-  int box_doubtful = 0, wrong_off = 0, right_on = 0;
+  int box_doubtful = 0, wrong_off = 0, right_on = 0, supported = 0, supported_right = 0;
   for (int y = 19; y < 45; ++y)
     for (int x = 27; x < 61; ++x) {  // the box, 3 px inside its edge
       const size_t i = static_cast<size_t>(y) * f.w + x;
       if (!f.doubtful[i]) continue;
       ++box_doubtful;
       wrong_off += off.replaced.data[i] && std::abs(off.disp[i] / 16.0 - 22.0) > 2;
-      right_on += on.replaced.data[i] && std::abs(on.disp[i] / 16.0 - 22.0) < 0.25;
+      const bool right = on.replaced.data[i] && std::abs(on.disp[i] / 16.0 - 22.0) < 0.25;
+      right_on += right;
+      // a pixel whose own pipeline word is nearer the box than the wall chooses the box's part
+      if (std::abs(f.hw.disp[i] / 16.0 - 22.0) < std::abs(f.hw.disp[i] / 16.0 - wall(x, y))) ++supported, supported_right += right;
     }
   ASSERT_GT(box_doubtful, 100);
   EXPECT_GT(wrong_off, 0.9 * box_doubtful) << "without the split the wall's plane is written into the box";
-  EXPECT_GT(right_on, 0.85 * box_doubtful) << "(CSGM_SEED=" << s << ")";
+  // (the others, mostly the not confident pixels with a random word nearer the wall, may take the
+  // wall's part: the pipeline's word decides between the parts near a pixel)
+  EXPECT_GT(right_on, 0.75 * box_doubtful) << "(CSGM_SEED=" << s << ")";
+  EXPECT_EQ(supported_right, supported) << "(CSGM_SEED=" << s << ")";
   // the wall away from the box (farther than the 16 px within which a pixel may choose between the
   // parts) keeps the wall's plane
   for (int y = 0; y < f.h; ++y)
@@ -486,6 +496,7 @@ TEST(RefineGuardSplit, OneSurfaceIsNotSplit) {
   const uint64_t s = seed();
   const Frame f = one_colour_frame(s, [](int x, int y) { return wall(x, y); }, [](int, int, double t) { return t; });
   refine::Params p = synthetic_params();
+  p.split_jump = 0;
   const refine::Result off = refine::refine(f.left, f.hw, f.num_disp, p);
   p.split_jump = 2;
   const refine::Result on = refine::refine(f.left, f.hw, f.num_disp, p);
@@ -504,6 +515,8 @@ TEST(RefineGuardLocal, PlaneThatDisagreesNearThePixelIsNotWritten) {
                                    [&](int x, int y, double t) { return corner(x, y) ? t + 6 : t; });
   refine::Params p = synthetic_params();
   p.ensemble = 1;
+  p.split_jump = 0;  // this rail alone (the corner would be a surface of its own)
+  p.local_radius = 0;
   const refine::Result off = refine::refine(f.left, f.hw, f.num_disp, p);
   p.local_radius = 8;
   p.local_agree = 0.5;
@@ -541,6 +554,7 @@ TEST(RefineGuardLocal, AgreeingPlaneIsWritten) {
   const uint64_t s = seed();
   const Frame f = make_frame(s, 100);
   refine::Params p = synthetic_params();
+  p.local_radius = 0;
   const refine::Result off = refine::refine(f.left, f.hw, f.num_disp, p);
   p.local_radius = 8;
   const refine::Result on = refine::refine(f.left, f.hw, f.num_disp, p);

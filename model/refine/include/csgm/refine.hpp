@@ -28,7 +28,7 @@ struct Params {
 
   // -- which pixels are doubtful --------------------------------------------------------------
   int conf_threshold = 100;         // conf (0..255, docs/fixed_point.md s7) below this: not confident ...
-  double doubt_share = 1.0;         // ... and below the frame's own threshold: the largest t such that
+  double doubt_share = 0.1;         // ... and below the frame's own threshold: the largest t such that
                                     // at most this share of the LR-valid pixels has conf < t (1 = off)
   int texture_window = 5;           // odd side of the window of the windowed standard deviation
   double texture_threshold = 1.0;   // grey-level standard deviation below this: untextured
@@ -61,11 +61,11 @@ struct Params {
   uint32_t seed = 1;                // RANSAC seed; segment k uses seed + k (deterministic)
 
   // -- guard rails (docs/refine.md) -------------------------------------------------------------
-  double split_jump = 0;            // split segments where trusted disparities within 2 px of each other
+  double split_jump = 2;            // split segments where trusted disparities within 2 px of each other
                                     // differ by more than this (px; 0 = off)
-  int local_radius = 0;             // a plane replaces a pixel only if the trusted pixels of its segment
+  int local_radius = 16;            // a plane replaces a pixel only if the trusted pixels of its segment
                                     // within this radius (px; 0 = off) agree with it ...
-  double local_agree = 0.5;         // ... at least this share of them are within inlier_threshold of it
+  double local_agree = 0.6;         // ... at least this share of them are within inlier_threshold of it
 
   // -- replacement -----------------------------------------------------------------------------
   bool replace_untextured = true;   // untextured pixels are doubtful even when confident
