@@ -59,7 +59,8 @@ int frame_conf_threshold(const FrameResult& hw, const Params& p) {
 // plane (min_support and min_support_ratio of the segment).  A segment with two or more surfaces is
 // divided: every pixel goes to the surface nearest to it inside the segment (breadth first,
 // 4-connected, ties to the lower surface); that decides which trusted pixels support which plane.
-// The first surface keeps the label, the others get new ones.  Returns the new number of labels;
+// The first surface keeps the label, the others get new ones (surfaces on one plane count as one,
+// see below).  Returns the new number of labels;
 // *split counts the segments divided; group[l] is the label l had before (group[l] == l: not divided).
 int split_at_jumps(cv::Mat& labels, int ns, const std::vector<char>& trusted, const std::vector<float>& dsup,
                    int num_disp, const Params& p, int* split, std::vector<int>& group, std::vector<char>& not_support) {
@@ -106,6 +107,28 @@ int split_at_jumps(cv::Mat& labels, int ns, const std::vector<char>& trusted, co
       const int s = lab[i];
       if (comp_size[i] >= p.min_support && double(comp_size[i]) >= p.min_support_ratio * seg_size[s]) surfaces[s].push_back(static_cast<int>(i));
     }
+  // surfaces on one plane are one surface (a slanted floor whose sparse trusted pixels break into
+  // pieces is not a jump): a plane is fitted to each surface of a segment that has several, and two
+  // surfaces join when at least half of the pixels of one lie within inlier_threshold of the other's
+  // plane
+  std::vector<int> slot(n, -1);
+  std::vector<std::vector<float>> cx, cy, cd;
+  for (int s = 1; s <= ns; ++s)
+    if (surfaces[s].size() >= 2)
+      for (int r : surfaces[s]) slot[r] = static_cast<int>(cx.size()), cx.emplace_back(), cy.emplace_back(), cd.emplace_back();
+  for (size_t i = 0; i < n; ++i)
+    if (parent[i] >= 0) {
+      const int k = slot[root(static_cast<int>(i))];
+      if (k >= 0) cx[k].push_back(float(i % w)), cy[k].push_back(float(i / w)), cd[k].push_back(dsup[i]);
+    }
+  std::vector<FitResult> sf(cx.size());
+  for (size_t k = 0; k < cx.size(); ++k) sf[k] = fit_plane(cx[k], cy[k], cd[k], p, p.seed + static_cast<uint32_t>(k));
+  auto explains = [&](size_t a, size_t b) {  // a's plane explains half of b's pixels
+    if (sf[a].status == FitStatus::Degenerate) return false;
+    size_t in = 0;
+    for (size_t q = 0; q < cx[b].size(); ++q) in += std::abs(cd[b][q] - sf[a].plane.at(cx[b][q], cy[b][q])) <= p.inlier_threshold;
+    return 2 * in >= cx[b].size();
+  };
   std::vector<int> sub(n, -1);  // new label of the pixels of divided segments
   std::vector<int> new_label_of_root(n, 0);
   std::vector<int> queue;
@@ -113,12 +136,35 @@ int split_at_jumps(cv::Mat& labels, int ns, const std::vector<char>& trusted, co
   bool any = false;
   for (int s = 1; s <= ns; ++s) {
     if (surfaces[s].size() < 2) continue;
+    // join surfaces on one plane (each to the first earlier one it matches)
+    const size_t m = surfaces[s].size();
+    std::vector<int> rep(m);
+    for (size_t a = 0; a < m; ++a) {
+      rep[a] = static_cast<int>(a);
+      for (size_t b = 0; b < a; ++b) {
+        const size_t ka = slot[surfaces[s][a]], kb = slot[surfaces[s][b]];
+        if (rep[b] == static_cast<int>(b) && (explains(ka, kb) || explains(kb, ka))) {
+          rep[a] = static_cast<int>(b);
+          break;
+        }
+      }
+    }
+    // the distinct planes get labels: the first keeps s
+    std::vector<int> label_of(m, 0);
+    int distinct = 0;
+    for (size_t a = 0; a < m; ++a)
+      if (rep[a] == static_cast<int>(a)) {
+        label_of[a] = distinct == 0 ? s : ++next;
+        if (distinct > 0) group.push_back(s);
+        ++distinct;
+      }
+    if (distinct < 2) {
+      surfaces[s].clear();  // one plane after all: not divided
+      continue;
+    }
     ++*split;
     any = true;
-    for (size_t k = 0; k < surfaces[s].size(); ++k) {
-      new_label_of_root[surfaces[s][k]] = k == 0 ? s : ++next;
-      if (k > 0) group.push_back(s);
-    }
+    for (size_t a = 0; a < m; ++a) new_label_of_root[surfaces[s][a]] = label_of[rep[a]];
   }
   if (!any) return ns;
   // breadth first from every surface pixel of the divided segments at once
