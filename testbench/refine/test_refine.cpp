@@ -612,6 +612,74 @@ TEST(RefineGuardShare, OrdinaryFrameKeepsItsThreshold) {
   EXPECT_EQ(adaptive.disp, fixed.disp);
 }
 
+// The failure of issue 15 end to end, with the default parameters: one colour over a wall and a box
+// 12 px in front of it (Plastic's folder and wall), three quarters of the frame doubtful (the wall 75%
+// LR-invalid, the box's inside wholly invalid), the pipeline's confident pixels outlining the box (a
+// 3 px ring) and its background fill (docs/fixed_point.md s9) right everywhere.  Without the rails
+// the wall's plane (75% of the support) is written into the box: 14 points worse than the pipeline.
+// With the defaults the local check refuses it there (the ring, under 5% of the segment, is no
+// surface of its own, so the split does not fire); what is left (0.7 to 1.8 points for seeds 1 to 12:
+// pixels next to the box's edge whose window holds more wall than ring) must stay under 2 points.
+TEST(RefineGuard, PlasticLikeFrameIsNotMadeWorse) {
+  const uint64_t s = seed();
+  Frame f;
+  std::mt19937_64 g(s);
+  std::uniform_int_distribution<int> noise(-5, 5), pct(0, 99), conf_hi(150, 255);
+  const size_t n = static_cast<size_t>(f.w) * f.h;
+  f.left.create(f.h, f.w, CV_8UC3);
+  f.hw.disp.assign(n, 0);
+  f.hw.unfilled.assign(n, refine::kInvalid);
+  f.hw.conf.assign(n, 0);
+  auto truth = [](int x, int y) { return in_box(x, y) ? 22.0 : wall(x, y); };
+  for (int y = 0; y < f.h; ++y)
+    for (int x = 0; x < f.w; ++x) {
+      cv::Vec3b c;
+      for (int k = 0; k < 3; ++k) c[k] = cv::saturate_cast<uint8_t>(120 + noise(g));
+      f.left.at<cv::Vec3b>(y, x) = c;
+      const size_t i = static_cast<size_t>(y) * f.w + x;
+      const bool ring = in_box(x, y) && !(x >= 27 && x < 61 && y >= 19 && y < 45);
+      const bool valid = in_box(x, y) ? ring : pct(g) < 25;
+      f.hw.conf[i] = static_cast<uint16_t>(conf_hi(g));
+      if (valid) f.hw.unfilled[i] = static_cast<uint16_t>(std::lround(16 * truth(x, y)));
+    }
+  for (int y = 0; y < f.h; ++y)  // the background fill of the row
+    for (int x = 0; x < f.w; ++x) {
+      const size_t i = static_cast<size_t>(y) * f.w + x;
+      if (f.hw.unfilled[i] != refine::kInvalid) {
+        f.hw.disp[i] = f.hw.unfilled[i];
+        continue;
+      }
+      uint16_t v = refine::kInvalid;
+      for (int xx = x - 1; xx >= 0 && v == refine::kInvalid; --xx) v = f.hw.unfilled[static_cast<size_t>(y) * f.w + xx];
+      uint16_t r = refine::kInvalid;
+      for (int xx = x + 1; xx < f.w && r == refine::kInvalid; ++xx) r = f.hw.unfilled[static_cast<size_t>(y) * f.w + xx];
+      f.hw.disp[i] = std::min(v, r);
+    }
+  auto bad = [&](const std::vector<uint16_t>& words) {
+    int b = 0;
+    for (int y = 0; y < f.h; ++y)
+      for (int x = 0; x < f.w; ++x) {
+        const uint16_t wd = words[static_cast<size_t>(y) * f.w + x];
+        b += wd == refine::kInvalid || std::abs(wd / 16.0 - truth(x, y)) > 1;
+      }
+    return b;
+  };
+  refine::Params p;  // the defaults
+  p.texture_threshold = 0;
+  const refine::Result with = refine::refine(f.left, f.hw, f.num_disp, p);
+  p.split_jump = 0;
+  p.local_radius = 0;
+  p.doubt_share = 1;
+  const refine::Result without = refine::refine(f.left, f.hw, f.num_disp, p);
+  const int b_hw = bad(f.hw.disp), b_with = bad(with.disp), b_without = bad(without.disp);
+  std::cout << "[ plastic  ] bad > 1 px: pipeline " << b_hw << ", refined without rails " << b_without << ", with " << b_with
+            << " of " << n << " (doubtful " << with.stats.doubtful << ")" << std::endl;
+  EXPECT_GT(with.stats.doubtful, 0.7 * n);
+  EXPECT_GT(b_without, b_hw + 0.1 * n) << "the failure is reproduced without the rails (CSGM_SEED=" << s << ")";
+  EXPECT_LE(b_with, b_hw + 0.02 * n) << "(CSGM_SEED=" << s << ")";
+  EXPECT_GT(with.stats.local_rejected, 0);
+}
+
 // ---- parameters --------------------------------------------------------------------------------
 
 TEST(RefineParams, DefaultsAreValid) { EXPECT_EQ(refine::validate(refine::Params{}), ""); }

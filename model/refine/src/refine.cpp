@@ -123,6 +123,15 @@ int split_at_jumps(cv::Mat& labels, int ns, const std::vector<char>& trusted, co
     }
   std::vector<FitResult> sf(cx.size());
   for (size_t k = 0; k < cx.size(); ++k) sf[k] = fit_plane(cx[k], cy[k], cd[k], p, p.seed + static_cast<uint32_t>(k));
+  // a component without an acceptable plane of its own (a blob of consistent mismatches, a line) is
+  // no surface
+  for (int s = 1; s <= ns; ++s) {
+    if (surfaces[s].size() < 2) continue;
+    std::vector<int> keep;
+    for (int r : surfaces[s])
+      if (sf[slot[r]].status == FitStatus::Ok) keep.push_back(r);
+    surfaces[s] = keep;
+  }
   auto explains = [&](size_t a, size_t b) {  // a's plane explains half of b's pixels
     if (sf[a].status == FitStatus::Degenerate) return false;
     size_t in = 0;
@@ -401,7 +410,7 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
     const int* orig0 = labels_orig.ptr<int>(0);
     auto locally_agrees = [&](int x, int y, const Plane& pl, int lab, int g) {
       for (int r = lr; r <= 4 * lr; r *= 2) {
-        const int step = std::max(1, r / 4);
+        const int step = std::max(1, r / 8);
         int near = 0, agree = 0;
         for (int yy = std::max(0, y - r); yy <= std::min(h - 1, y + r); yy += step)
           for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r); xx += step) {
@@ -437,9 +446,9 @@ Result refine(const cv::Mat& left, const FrameResult& hw, int num_disp, const Pa
           fr = nullptr;
           double best = 1e9;
           const double v = hw.disp[i] == kInvalid ? -1e9 : hw.disp[i] / 16.0;
-          for (int yy = std::max(0, y - 16); yy <= std::min(h - 1, y + 16); yy += 4)
-            for (int xx = std::max(0, x - 16); xx <= std::min(w - 1, x + 16); xx += 4) {
-              const size_t j = static_cast<size_t>(yy) * w + xx;
+          for (int yy = std::max(0, y - 16); yy <= std::min(h - 1, y + 16); yy += 2)
+            for (int xx = std::max(0, x - 16); xx <= std::min(w - 1, x + 16); xx += 2) {  // (every 2 px: a
+              const size_t j = static_cast<size_t>(yy) * w + xx;                            // thin edge counts)
               const int c = lab0[j];
               if (!trusted[j] || not_support[j] || c <= 0 || group[c] != g || fits[c].status != FitStatus::Ok) continue;
               const double e = std::abs(fits[c].plane.at(x, y) - v);
