@@ -1,17 +1,19 @@
-// The csgm "rtl" engine: one frame through the Verilated csgm_top of a configuration, checked
-// against the streaming model on every pixel.
+// The csgm "rtl" engine: one frame through the Verilated csgm_top of a configuration.  The csgm
+// command compares every frame with the streaming model (sim/include/csgm/sim/verify.hpp) and fails
+// on a difference; a library user compares FrameResult with make_model_engine(...)->run itself.
 //
 //   csgm::register_rtl_engine();                       // once, at start-up
 //   auto e = csgm::make_engine("rtl", "small");        // a configuration of CSGM_RTL_CONFIGS
-//   FrameResult r = e->run(pair, rt);                  // r.stats["mismatches"] == 0 when bit-exact
+//   FrameResult r = e->run(pair, rt);                  // r.total_ms: the simulation's wall time
 //
 // Stats (FrameResult::stats): cycles_per_frame (first input beat to last output beat, so it includes
 // the latency), cycles_per_pixel (cycles_per_frame / pixels), input_cycles_per_pixel (first to last
 // input beat / pixels: the throughput, 1.0 without stalls), stall_cycles_in (tvalid high, tready low on the input), stall_cycles_out
 // (tvalid high, tready low on the output), idle_cycles_in (random idle cycles inserted),
-// latency_cycles (first input beat to first output beat), mismatches (pixels where the final word,
-// the unfilled word or the confidence differ from the model), status_errors (csgm_top status bits),
-// frames (frames run by this engine).
+// latency_cycles (first input beat to first output beat), sideband_errors (output beats whose tuser
+// or tlast is not where the frame's first pixel / line ends are), status_errors (csgm_top status
+// bits), frames (frames run by this engine), sim_ms / sim_cycles / sim_cycles_per_s (Verilator
+// speed).  total_ms is sim_ms; stage_ms stay 0 (the RTL has no per-stage times).
 // Trace: RtlEngine::set_trace(path) or the environment variable CSGM_RTL_TRACE=FILE writes an FST
 // waveform of every frame run (view with gtkwave FILE).  Random stalls: set_stalls(idle, backpressure)
 // or CSGM_RTL_STALLS=IDLE,BACKPRESSURE (probabilities 0..1, e.g. 0.2,0.3); default none.

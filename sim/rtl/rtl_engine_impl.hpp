@@ -1,5 +1,6 @@
 // RtlEngine for one configuration: the Verilated csgm_top of that configuration driven through
-// testbench/common/top_runner.hpp, compared with the model engine of the same configuration.
+// testbench/common/top_runner.hpp.  The comparison with the model is the caller's (csgm: run_frame,
+// sim/include/csgm/sim/verify.hpp).
 #pragma once
 
 #include <chrono>
@@ -17,7 +18,7 @@ namespace csgm::detail {
 template <class Cfg, class Top>
 class RtlEngineImpl final : public RtlEngine {
  public:
-  RtlEngineImpl() : info_(ConfigInfo::of<Cfg>()), model_(make_model_engine(Cfg::Name)) {
+  RtlEngineImpl() : info_(ConfigInfo::of<Cfg>()) {
     if (const char* t = std::getenv("CSGM_RTL_TRACE")) trace_ = t;
     if (const char* s = std::getenv("CSGM_RTL_STALLS")) {
       char* end = nullptr;
@@ -80,17 +81,11 @@ class RtlEngineImpl final : public RtlEngine {
       res.unfilled[i] = o.unfilled;
       res.conf[i] = o.conf;
     }
-    // the model on the same frame: every pixel must agree
-    const FrameResult m = model_->run(p, rt);
-    long mismatches = 0;
-    long first = -1;
+    // the sideband of every output beat: tuser on the first pixel, tlast at the end of each line
+    long sideband_errors = 0;
     for (size_t i = 0; i < n; ++i) {
       const auto& o = r.out()[out0 + i];
-      const bool side = o.sof == (i == 0) && o.eol == (static_cast<int>(i % p.width) == p.width - 1);
-      if (res.disp[i] != m.disp[i] || res.unfilled[i] != m.unfilled[i] || res.conf[i] != m.conf[i] || !side) {
-        if (first < 0) first = static_cast<long>(i);
-        ++mismatches;
-      }
+      sideband_errors += (o.sof != (i == 0)) + (o.eol != (static_cast<int>(i % p.width) == p.width - 1));
     }
     const uint64_t t_in = r.sof_cycles.size() > sof0 ? r.sof_cycles[sof0] : 0;
     const uint64_t t_first = r.out()[out0].cycle, t_last = r.out()[out0 + n - 1].cycle;
@@ -102,11 +97,7 @@ class RtlEngineImpl final : public RtlEngine {
     res.stats["stall_cycles_in"] = static_cast<double>(r.src.stall_cycles() - stall_in0);
     res.stats["idle_cycles_in"] = static_cast<double>(r.src.idle_cycles() - idle_in0);
     res.stats["stall_cycles_out"] = static_cast<double>(r.sink.held_cycles() - held0);
-    res.stats["mismatches"] = static_cast<double>(mismatches);
-    if (first >= 0) {
-      res.stats["first_mismatch_x"] = static_cast<double>(first % p.width);
-      res.stats["first_mismatch_y"] = static_cast<double>(first / p.width);
-    }
+    res.stats["sideband_errors"] = static_cast<double>(sideband_errors);
     res.stats["status_errors"] = static_cast<double>(r.errors());
     res.stats["frames"] = static_cast<double>(++frames_);
     // Verilator simulation speed: wall time of the simulated cycles of this frame (the frame and
@@ -118,14 +109,14 @@ class RtlEngineImpl final : public RtlEngine {
     res.stats["sim_threads"] = CSGM_VL_THREADS;
 #endif
     res.framing_errors = r.errors() & (rtl::kErrShortLine | rtl::kErrLongLine | rtl::kErrMissingSof | rtl::kErrEarlySof) ? 1 : 0;
-    res.total_ms = m.total_ms;
-    for (int i = 0; i < kNumModelStages; ++i) res.stage_ms[i] = m.stage_ms[i];
+    // the RTL's own time: the Verilator simulation of this frame (no per-stage times; the model's
+    // times are under "verification" in run.json)
+    res.total_ms = sim_ms;
     return res;
   }
 
  private:
   ConfigInfo info_;
-  std::unique_ptr<Engine> model_;
   std::unique_ptr<rtl::TopRunner<Cfg, Top>> runner_;
   std::string trace_;
   rtl::Stalls stalls_{0.0, 0.0, "engine"};

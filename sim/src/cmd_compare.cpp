@@ -124,6 +124,7 @@ int cmd_compare(const CompareOptions& o) {
                                  " of pair '" + p.name + "'");
         }
       }
+      report_verification(r.frame.verify, p.name);
       r.ours_pipeline_ms = median(pipe_ms);
       r.ours_refine_ms = median(refine_ms);
       r.ours.disp = r.frame.disp;
@@ -254,6 +255,7 @@ int cmd_compare(const CompareOptions& o) {
       for (const auto& row : r.cv.rows) bm[row.mask] = metrics_json(row.m);
       b["masks"] = bm;
       pj["csgm"] = a;
+      if (r.frame.verify.checked) pj["verification"] = verification_json(r.frame.verify);
       pj["opencv"] = b;
       pj["time_ratio"] = num(r.ours.med_ms() / r.cv.med_ms());
       pairs.push_back(pj);
@@ -273,6 +275,7 @@ int cmd_compare(const CompareOptions& o) {
       }
     }
     j["pairs"] = pairs;
+    if (engine->kind() != "model") j["verification"] = verification_summary_json(res, [](const CompareResult& r) -> const Verification& { return r.frame.verify; });
     if (!ours_all.empty()) {
       j["mean"] = {{"csgm", mean_json(mean_of(ours_all))}, {"opencv", mean_json(mean_of(cv_all))}};
     }
@@ -286,7 +289,7 @@ int cmd_compare(const CompareOptions& o) {
       write_file_atomic(o.json, j.dump(2) + "\n");
       std::cout << "report: " << o.json << "\n";
     }
-    return kExitOk;
+    return verification_exit(res, [](const CompareResult& r) -> const Verification& { return r.frame.verify; }, engine->kind());
   } catch (const std::exception& e) {
     return report_error(e);
   }

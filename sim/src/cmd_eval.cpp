@@ -180,7 +180,9 @@ int cmd_eval(const EvalOptions& o) {
                             std::to_string(p.rt.num_disp) + ": " + fmt1(r.total_ms) + " ms" +
                             (r.refine.on ? " + refinement " + fmt1(r.refine.ms) + " ms" : "");
           for (const auto& row : r.rows) msg += ", " + row.mask + " bad1 " + fmt1(row.m.bad(1)) + "%";
+          if (!r.frame.verify.ok()) msg += ", DIFFERS FROM THE MODEL";
           progress(msg);
+          report_verification(r.frame.verify, p.name);
         } catch (...) {
           std::lock_guard<std::mutex> lock(fail_mutex);
           if (!failure) failure = std::current_exception();
@@ -235,6 +237,7 @@ int cmd_eval(const EvalOptions& o) {
       nlohmann::ordered_json mj;
       for (const auto& row : r.rows) mj[row.mask] = metrics_json(row.m);
       pj["masks"] = mj;
+      if (r.frame.verify.checked) pj["verification"] = verification_json(r.frame.verify);
       pairs.push_back(pj);
       if (dir) {
         const std::string pre = out_prefix(p.name, dataset);
@@ -245,6 +248,7 @@ int cmd_eval(const EvalOptions& o) {
       }
     }
     j["pairs"] = pairs;
+    if (engine->kind() != "model") j["verification"] = verification_summary_json(res, [](const PairResult& r) -> const Verification& { return r.frame.verify; });
     if (rs.on) {
       double ms = 0, pipe = 0;
       for (const auto& r : res) ms += r.refine.ms, pipe += r.total_ms;
@@ -268,7 +272,7 @@ int cmd_eval(const EvalOptions& o) {
       write_file_atomic(o.json, j.dump(2) + "\n");
       std::cout << "report: " << o.json << "\n";
     }
-    return kExitOk;
+    return verification_exit(res, [](const PairResult& r) -> const Verification& { return r.frame.verify; }, engine->kind());
   } catch (const std::exception& e) {
     return report_error(e);
   }

@@ -88,7 +88,7 @@ int cmd_run(const RunOptions& o) {
     {
       std::ostringstream os;
       os.precision(1);
-      os << std::fixed << "frame done in " << f.r.total_ms << " ms (pipeline), invalid " << 100 * invalid_fraction(f.r.unfilled)
+      os << std::fixed << "frame done in " << f.r.total_ms << (engine->kind() == "rtl" ? " ms (RTL simulation)" : " ms (pipeline)") << ", invalid " << 100 * invalid_fraction(f.r.unfilled)
          << "% before fill, " << 100 * invalid_fraction(f.r.disp) << "% after";
       progress(os.str());
     }
@@ -167,6 +167,11 @@ int cmd_run(const RunOptions& o) {
                           "pipeline's; confidence.png, texture.png, segments.png, replaced.png\n"
                         : "")
               << "  report:      " << out << "/run.json\n";
+    if (!f.verify.ok()) {
+      report_verification(f.verify, "");
+      std::cerr << "csgm: verification failed: results kept in " << out << " (run.json \"verification\")" << std::endl;
+      return kExitMismatch;
+    }
     return kExitOk;
   } catch (const std::exception& e) {
     return report_error(e);

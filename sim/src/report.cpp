@@ -34,6 +34,12 @@ void progress(const std::string& msg) {
   std::cerr << "csgm: " << msg << std::endl;
 }
 
+void note_verification_summary(const std::string& kind, long failed, long pairs, long words) {
+  std::lock_guard<std::mutex> lock(g_msg_mutex);
+  std::cerr << "csgm: verification failed: engine '" << kind << "' differs from the model or reported core errors on "
+            << failed << " of " << pairs << " pairs (" << words << " words differ)" << std::endl;
+}
+
 std::vector<std::pair<std::string, std::string>> name_masks(const std::vector<std::string>& files) {
   std::vector<std::pair<std::string, std::string>> out;
   std::map<std::string, int> seen;
@@ -133,6 +139,13 @@ FrameRun run_frame(Engine& e, const GreyPair& pair, const Runtime& rt) {
   const size_t n = size_t(pair.width) * pair.height;
   if (f.r.disp.size() != n || f.r.unfilled.size() != n || f.r.conf.size() != n)
     throw std::logic_error("engine '" + e.kind() + "' returned maps of the wrong size");
+  if (e.kind() != "model") {
+    if (const auto& hook = engine_result_hook()) hook(e, f.r, pair.width, pair.height);
+    const auto model = make_model_engine(e.config().name);
+    if (!model) throw std::logic_error("no model of configuration '" + e.config().name + "' to check engine '" + e.kind() + "' with");
+    const FrameResult m = model->run(pair, rt);
+    f.verify = compare_with_model(e.kind(), f.r, m, pair.width, pair.height);
+  }
   f.disp = words_to_float(f.r.disp, pair.width, pair.height);
   f.unfilled = words_to_float(f.r.unfilled, pair.width, pair.height);
   return f;
@@ -149,9 +162,13 @@ void write_frame_files(StagedDir& dir, const std::string& prefix, const FrameRun
 }
 
 void add_frame_json(nlohmann::ordered_json& j, const FrameRun& f) {
-  nlohmann::ordered_json st;
-  for (int i = 0; i < kNumModelStages; ++i) st[Engine::stage_name(i)] = f.r.stage_ms[i];
-  j["stage_ms"] = st;
+  bool stages = false;
+  for (int i = 0; i < kNumModelStages; ++i) stages = stages || f.r.stage_ms[i] != 0;
+  if (stages || !f.verify.checked) {
+    nlohmann::ordered_json st;
+    for (int i = 0; i < kNumModelStages; ++i) st[Engine::stage_name(i)] = f.r.stage_ms[i];
+    j["stage_ms"] = st;
+  }
   j["total_ms"] = f.r.total_ms;
   j["wall_ms"] = f.wall_ms;
   j["invalid_fraction_unfilled"] = invalid_fraction(f.r.unfilled);
@@ -160,6 +177,10 @@ void add_frame_json(nlohmann::ordered_json& j, const FrameRun& f) {
   for (const auto& [k, v] : f.r.stats) {
     const std::string key = j.contains(k) ? "engine_" + k : k;
     j[key] = num(v);
+  }
+  if (f.verify.checked) {
+    j[j.contains("mismatches") ? "verification_mismatches" : "mismatches"] = f.verify.mismatches;
+    j["verification"] = verification_json(f.verify);
   }
 }
 

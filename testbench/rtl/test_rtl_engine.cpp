@@ -32,7 +32,8 @@ TEST(RtlEngine, RegisteredAndBitExact) {
     EXPECT_EQ(r.disp, m.disp);
     EXPECT_EQ(r.unfilled, m.unfilled);
     EXPECT_EQ(r.conf, m.conf);
-    EXPECT_EQ(r.stats.at("mismatches"), 0);
+    EXPECT_EQ(r.stats.at("sideband_errors"), 0);
+    EXPECT_EQ(r.stats.at("status_errors"), 0);
     EXPECT_GT(r.stats.at("cycles_per_frame"), p.width * p.height);
     EXPECT_GE(r.stats.at("cycles_per_pixel"), 1.0);
     EXPECT_DOUBLE_EQ(r.stats.at("input_cycles_per_pixel"), 1.0);  // no stalls: one pixel per clock
@@ -54,7 +55,8 @@ TEST(RtlEngine, StallsAndTrace) {
   re->set_stalls(0.3, 0.3);
   const auto p = random_pair(17, 9, Cfg::MaxDisp, csgm::test::seed());
   const auto r = e->run(p, default_runtime<Cfg>(p.width, p.height));
-  EXPECT_EQ(r.stats.at("mismatches"), 0);
+  EXPECT_EQ(r.stats.at("sideband_errors"), 0);
+  EXPECT_EQ(r.stats.at("status_errors"), 0);
   EXPECT_GT(r.stats.at("stall_cycles_out") + r.stats.at("idle_cycles_in"), 0);
   re->set_trace("");  // closes the file
   ASSERT_TRUE(std::filesystem::exists(fst));
