@@ -12,6 +12,10 @@ endforeach()
 # ---- lint and Yosys: every configuration in CSGM_RTL_CONFIGS ----------------------------------
 find_program(CSGM_YOSYS yosys)
 find_program(CSGM_IVERILOG iverilog)
+# a missing tool leaves its tests registered and reported as skipped, with the reason
+include(${CMAKE_SOURCE_DIR}/testbench/support/csgm_skipped_test.cmake)
+csgm_tool_usable(_have_yosys "${CSGM_YOSYS}")
+csgm_tool_usable(_have_iverilog "${CSGM_IVERILOG}")
 # lint and elaborate also the configurations that are not simulated (d128: 128 disparities, p4: 4 paths)
 set(CSGM_RTL_LINT_CONFIGS "${CSGM_RTL_CONFIGS};d128;p4" CACHE STRING "Configurations linted and read by Yosys")
 list(REMOVE_DUPLICATES CSGM_RTL_LINT_CONFIGS)
@@ -21,13 +25,18 @@ foreach(cfg ${CSGM_RTL_LINT_CONFIGS})
                    ${CSGM_RTL_WAIVERS} ${CSGM_GEN_DIR}/${cfg}/csgm_params_pkg.sv
                    -F ${CSGM_RTL_DIR}/csgm_top.f)
   set_tests_properties(RtlLint.${cfg} PROPERTIES LABELS rtl TIMEOUT 300)
-  if(CSGM_YOSYS)
+  if(_have_yosys)
     string(REPLACE ";" " " _srcs "${CSGM_GEN_DIR}/${cfg}/csgm_params_pkg.sv;${CSGM_RTL_SOURCES}")
     add_test(NAME RtlYosys.${cfg}
              COMMAND ${CSGM_YOSYS} -q -p "read_verilog -sv ${_srcs}; hierarchy -check -top csgm_top; proc; check -assert")
     set_tests_properties(RtlYosys.${cfg} PROPERTIES LABELS rtl TIMEOUT 600)
+  else()
+    csgm_skipped_test(NAME RtlYosys.${cfg} LABELS rtl REASON "yosys not found (CSGM_YOSYS=${CSGM_YOSYS}), install it with apt-get install yosys")
   endif()
-  if(CSGM_YOSYS AND (cfg STREQUAL "small" OR cfg STREQUAL "default"))
+  if(NOT _have_yosys AND (cfg STREQUAL "small" OR cfg STREQUAL "default"))
+    csgm_skipped_test(NAME RtlYosysMemories.${cfg} LABELS rtl REASON "yosys not found (CSGM_YOSYS=${CSGM_YOSYS}), install it with apt-get install yosys")
+  endif()
+  if(_have_yosys AND (cfg STREQUAL "small" OR cfg STREQUAL "default"))
     # the eight RAMs (census, two aggregate line buffers, stripe buffer, reorder, two fill row
     # buffers, median) are inferred as memories with a registered read port; the P2 table is the
     # ninth memory (8 combinational read ports, registers)
@@ -35,11 +44,14 @@ foreach(cfg ${CSGM_RTL_LINT_CONFIGS})
              COMMAND ${CSGM_YOSYS} -q -p "read_verilog -sv ${_srcs}; hierarchy -check -top csgm_top; proc; flatten; opt; memory -nomap; select -assert-count 9 t:$mem_v2; select -assert-count 8 t:$mem_v2 r:RD_CLK_ENABLE=1'1 %i; select -assert-count 1 t:$mem_v2 r:RD_PORTS=8 %i")
     set_tests_properties(RtlYosysMemories.${cfg} PROPERTIES LABELS rtl TIMEOUT 600)
   endif()
-  if(CSGM_IVERILOG)
+  if(_have_iverilog)
     add_test(NAME RtlIcarus.${cfg}
              COMMAND ${CSGM_IVERILOG} -g2012 -o ${CMAKE_CURRENT_BINARY_DIR}/icarus_${cfg}.vvp -s csgm_top
                      ${CSGM_GEN_DIR}/${cfg}/csgm_params_pkg.sv ${CSGM_RTL_SOURCES})
     set_tests_properties(RtlIcarus.${cfg} PROPERTIES LABELS rtl TIMEOUT 600)
+  else()
+    csgm_skipped_test(NAME RtlIcarus.${cfg} LABELS rtl
+                      REASON "iverilog not found (CSGM_IVERILOG=${CSGM_IVERILOG}), install it with apt-get install iverilog")
   endif()
 endforeach()
 

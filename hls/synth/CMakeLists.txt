@@ -43,7 +43,12 @@ endforeach()
 add_test(NAME SynthInputs.RejectsUnknownConfig COMMAND csgm_synth_write no_such_config ${CMAKE_CURRENT_BINARY_DIR}/inputs_none)
 set_tests_properties(SynthInputs.RejectsUnknownConfig PROPERTIES LABELS hls WILL_FAIL TRUE)
 # the Yosys flow on the small configuration: synth_xilinx -family xcup, then the cell counts
-if(CSGM_YOSYS_BIN)
+include(${CMAKE_SOURCE_DIR}/testbench/support/csgm_skipped_test.cmake)
+csgm_tool_usable(_have_yosys_bin "${CSGM_YOSYS_BIN}")
+if(NOT _have_yosys_bin)
+  csgm_skipped_test(NAME SynthYosys.small.${CSGM_SYNTH_TEST_TOP} LABELS hls
+                    REASON "yosys not found (CSGM_YOSYS_BIN=${CSGM_YOSYS_BIN}), install it with apt-get install yosys")
+else()
   set(_dir ${CMAKE_CURRENT_BINARY_DIR}/inputs_small)
   add_test(NAME SynthYosys.small.${CSGM_SYNTH_TEST_TOP}
            COMMAND sh -c "sh ${_dir}/yosys/run_yosys.sh xcup && ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/yosys_summary.py ${_dir}/reports/yosys_xcup_stat.txt --require LUT=1000 --require FF=500 --require BRAM18K=1")
