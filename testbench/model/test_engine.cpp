@@ -20,20 +20,68 @@ std::string first_diff(const char* what, const std::vector<uint16_t>& m, const s
   return "";
 }
 
-/// Engine vs reference on one frame: the final map, the unfilled map and the confidence.
-void engine_vs_reference(Engine& e, const GreyPair& p, const Runtime& rt, uint64_t s, const std::string& what) {
+/// Engine vs reference on one frame: the final map, the unfilled map and the confidence.  A real
+/// pair (mostly_valid) must also give a mostly valid map: a guard against comparing two empty results.
+/// Returns false on a difference.
+bool engine_vs_reference(Engine& e, const GreyPair& p, const Runtime& rt, uint64_t s, const std::string& what,
+                         bool mostly_valid = true) {
   const ConfigInfo& c = e.config();
   const FrameResult m = e.run(p, rt);
   const ref::Result r = ref::run(c, p, rt, {false});
   EXPECT_EQ(m.framing_errors, 0);
+  bool ok = m.framing_errors == 0;
   for (const std::string& d : {first_diff("final map", m.disp, r.disp, p.width),
                                first_diff("unfilled map", m.unfilled, r.unfilled, p.width),
-                               first_diff("confidence", m.conf, r.wta.conf, p.width)})
-    EXPECT_EQ(d, "") << "engine " << c.name << ", " << what << ", " << describe(rt) << " (CSGM_SEED=" << s << ")";
-  // a real pair should give a mostly valid map: a guard against comparing two empty results
+                               first_diff("confidence", m.conf, r.wta.conf, p.width)}) {
+    EXPECT_EQ(d, "") << "engine " << c.name << ", " << what << ", " << p.width << "x" << p.height << ", " << describe(rt)
+                     << " (CSGM_SEED=" << s << ")";
+    ok = ok && d.empty();
+  }
+  if (!mostly_valid) return ok;
   size_t valid = 0;
   for (uint16_t v : r.disp) valid += v != ref::kInvalid;
   EXPECT_GT(valid, r.disp.size() / 2) << what << ": fewer than half of the pixels valid";
+  return ok;
+}
+
+/// `frames` random frames through one engine (its state reused frame to frame): random sizes in
+/// [lo, min(hi, cap)] of the configuration, every scene kind, random runtime values; frame 0 is the
+/// configuration's largest frame with its defaults when `largest_first`.  Stops after 3 failures.
+void random_frames_vs_reference(Engine& e, int frames, int cap_w, int cap_h, bool largest_first, uint64_t s) {
+  const ConfigInfo& c = e.config();
+  Rng g = rng_for(s, c.name + "/engine");
+  const Scene scenes[] = {Scene::Stereo, Scene::Noise, Scene::FewLevels, Scene::Stereo, Scene::Constant, Scene::Stripes};
+  const int whi = std::min(c.r_width.hi, std::max(cap_w, c.r_width.lo));
+  const int hhi = std::min(c.r_height.hi, std::max(cap_h, c.r_height.lo));
+  int failures = 0;
+  for (int f = 0; f < frames && failures < 3; ++f) {
+    const bool largest = largest_first && f == 0;
+    const int w = largest ? c.r_width.hi : uniform(g, c.r_width.lo, whi);
+    const int h = largest ? c.r_height.hi : uniform(g, c.r_height.lo, hhi);
+    const Scene sc = scenes[f % 6];
+    const Runtime rt = largest ? default_runtime(c, w, h) : random_runtime(c, g, w, h);
+    const GreyPair p = random_pair(g, w, h, sc, rt.num_disp);
+    const std::string what = "random frame " + std::to_string(f) + (largest ? " (largest)" : "") + " (" + scene_name(sc) + ")";
+    if (!engine_vs_reference(e, p, rt, s, what, false)) ++failures;
+  }
+}
+
+/// Runs body(engine) for the engine of every configuration of scripts/params/csgm_params.toml this
+/// build has (CSGM_MODEL_CONFIGS); says which are not built.
+template <class F>
+int for_every_built_configuration(F body) {
+  int built = 0;
+  for (const ConfigInfo& c : all_configs()) {
+    auto e = make_model_engine(c.name);
+    if (!e) {
+      std::cout << "[ skip     ] " << c.name << ": its model engine is not built (CSGM_MODEL_CONFIGS)" << std::endl;
+      continue;
+    }
+    ++built;
+    SCOPED_TRACE("configuration " + c.name);
+    body(*e);
+  }
+  return built;
 }
 
 /// The real pair at its own size, cropped to the configuration's largest frame if needed.
@@ -94,23 +142,49 @@ TEST(ModelEngine, RealPairsSweep) {
 }
 
 // The engine of every configuration of scripts/params/csgm_params.toml (including the ones of the
-// evaluation sweeps) on Tsukuba cropped to the configuration, with its defaults (label full).
+// evaluation sweeps), 20 random frames each of random sizes up to 128 x 96 (every size of `small`),
+// random runtime values, every scene kind; and the largest frame of `default` (640 x 480, 64
+// disparities) with its defaults.  The quick part of the model-vs-reference comparison over every
+// configuration (the per-stage comparison of ModelVsReference covers `small` and the t_* configs).
+TEST(ModelEngine, RandomFramesEveryConfiguration) {
+  const uint64_t s = seed();
+  const int built = for_every_built_configuration([&](Engine& e) {
+    random_frames_vs_reference(e, 20, 128, 96, e.config().name == "default", s);
+  });
+  EXPECT_GT(built, 0) << "no model engine is built";
+}
+
+// As above over the whole size range of every configuration, frame 0 its largest frame (d128:
+// 1280 x 720, 128 disparities), 20 frames each (label full).
+TEST(ModelEngine, RandomFramesEveryConfigurationSweep) {
+  const uint64_t s = seed();
+  const int built = for_every_built_configuration([&](Engine& e) { random_frames_vs_reference(e, 20, 1 << 20, 1 << 20, true, s); });
+  EXPECT_GT(built, 0) << "no model engine is built";
+}
+
+// The engine of every configuration on every shared pair (decimated until its disparities fit, then
+// cropped to the configuration), with its defaults (label full).
 TEST(ModelEngine, EveryConfigurationSweep) {
   const uint64_t s = seed();
-  const auto dir = pair_dir("middlebury2003", "tsukuba");
-  if (dir.empty()) GTEST_SKIP() << "tsukuba not found under " << datasets_dir() << "; skipping";
-  int built = 0;
-  for (const ConfigInfo& c : all_configs()) {
-    auto e = make_model_engine(c.name);
-    if (!e) {  // not in CSGM_MODEL_CONFIGS of this build
-      std::cout << "[ skip     ] " << c.name << ": its model engine is not built (CSGM_MODEL_CONFIGS)" << std::endl;
+  std::vector<std::pair<PairName, GreyPair>> pairs;
+  for (const PairName& pn : real_pairs()) {
+    const auto dir = pair_dir(pn.set, pn.scene);
+    if (dir.empty()) continue;
+    GreyPair full;
+    std::string err;
+    if (!load_pair(dir, full, err)) {
+      ADD_FAILURE() << err;
       continue;
     }
-    ++built;
-    GreyPair p;
-    ASSERT_TRUE(load_for(c, {"middlebury2003", "tsukuba"}, p));
-    engine_vs_reference(*e, p, default_runtime(c, p.width, p.height), s, "middlebury2003/tsukuba");
+    pairs.emplace_back(pn, full);
   }
+  if (pairs.empty()) GTEST_SKIP() << "no shared pair found under " << datasets_dir() << " (set CSGM_DATASETS); skipping";
+  const int built = for_every_built_configuration([&](Engine& e) {
+    for (const auto& [pn, full] : pairs) {
+      const GreyPair p = fit_pair(full, pair_dir(pn.set, pn.scene), e.config());
+      engine_vs_reference(e, p, default_runtime(e.config(), p.width, p.height), s, std::string(pn.set) + "/" + pn.scene);
+    }
+  });
   EXPECT_GT(built, 0) << "no model engine is built";
 }
 
