@@ -34,6 +34,14 @@ if(CSGM_VERILATOR_THREADS GREATER 1)
   set(_csgm_vl_thread_args --threads ${CSGM_VERILATOR_THREADS} -Wno-UNOPTTHREADS)
 endif()
 
+# Verilator line and toggle coverage in every Verilated model (scripts/coverage.sh, build-cov-rtl):
+# the test drivers (testbench/common/rtl_driver.hpp) write coverage_*.dat into $CSGM_COVERAGE_DIR.
+option(CSGM_RTL_COVERAGE "Verilate with --coverage-line --coverage-toggle (scripts/coverage.sh)" OFF)
+set(_csgm_vl_cov_args "")
+if(CSGM_RTL_COVERAGE)
+  set(_csgm_vl_cov_args --coverage-line --coverage-toggle)
+endif()
+
 # csgm_verilate(<top module> <config> [EXTRA_SOURCES f.sv ...])
 # Creates the static library csgm_vl_<top>_<config> with the class V<top>_<config> and the
 # Verilator runtime; link it into tests and engines.
@@ -64,8 +72,11 @@ function(csgm_verilate top cfg)
     OPT_SLOW ${CSGM_VL_OPT_SLOW}
     OPT_GLOBAL ${CSGM_VL_OPT_FAST}
     VERILATOR_ARGS -Wall --assert --x-assign unique --x-initial unique
-                   --output-split 20000 ${_csgm_vl_thread_args})
+                   --output-split 20000 ${_csgm_vl_thread_args} ${_csgm_vl_cov_args})
   target_compile_definitions(${lib} PUBLIC CSGM_VL_THREADS=${CSGM_VERILATOR_THREADS})
+  if(CSGM_RTL_COVERAGE)
+    target_compile_definitions(${lib} PUBLIC CSGM_VL_COVERAGE=1)
+  endif()
   target_include_directories(${lib} PUBLIC ${CMAKE_BINARY_DIR}/rtl/vl_${top}_${cfg})
   # The Verilator runtime (verilated.cpp, verilated_fst_c.cpp, ...) is the same for every model:
   # compile it once, in csgm_verilated_rt, instead of once per library.
@@ -86,7 +97,7 @@ function(csgm_verilate top cfg)
     target_compile_options(csgm_verilated_rt PRIVATE -w ${CSGM_VL_OPT_FAST})
     target_include_directories(csgm_verilated_rt PUBLIC ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
     # the models are built with FST tracing (TRACE_FST above): the runtime must agree
-    target_compile_definitions(csgm_verilated_rt PRIVATE VM_COVERAGE=0 VM_SC=0 VM_TRACE=1 VM_TRACE_VCD=0 VM_TRACE_FST=1)
+    target_compile_definitions(csgm_verilated_rt PRIVATE VM_COVERAGE=$<BOOL:${CSGM_RTL_COVERAGE}> VM_SC=0 VM_TRACE=1 VM_TRACE_VCD=0 VM_TRACE_FST=1)
     target_link_libraries(csgm_verilated_rt PUBLIC Threads::Threads)
     if(CSGM_SANITIZE)
       # Verilator's bundled FST writer (gtkwave/fstapi.c, included by verilated_fst_c.cpp) stores

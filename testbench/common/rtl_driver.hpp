@@ -8,6 +8,14 @@
 
 #include <verilated.h>
 #include <verilated_fst_c.h>
+#if defined(CSGM_VL_COVERAGE)
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+
+#include <verilated_cov.h>
+#endif
 
 #include <cstdint>
 #include <functional>
@@ -73,6 +81,7 @@ class Driver {
     Verilated::threadContextp(ctx_.get());
     if (tfp_) tfp_->close();
     top_->final();
+    write_coverage();
     top_.reset();
   }
   Driver(const Driver&) = delete;
@@ -123,6 +132,20 @@ class Driver {
   uint64_t cycles() const { return cycles_; }
   /// Number of $error / failed assertions seen so far.
   uint64_t error_count() const { return ctx_->gotError() ? 1 : 0; }
+
+  /// Coverage builds (CSGM_RTL_COVERAGE=ON, scripts/coverage.sh): the model's line and toggle
+  /// counters into $CSGM_COVERAGE_DIR/coverage_<pid>_<n>.dat (nothing when the variable is unset),
+  /// then zeroed.  Called when the driver goes away, while the model still exists.
+  void write_coverage() {
+#if defined(CSGM_VL_COVERAGE)
+    const char* dir = std::getenv("CSGM_COVERAGE_DIR");
+    if (!dir || !*dir) return;
+    static std::atomic<int> n{0};
+    const std::string f = std::string(dir) + "/coverage_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + ".dat";
+    ctx_->coveragep()->write(f.c_str());
+    ctx_->coveragep()->zero();
+#endif
+  }
 
  private:
   void dump() {
