@@ -72,15 +72,20 @@ for fn in files:
             kind, _, mod = page.partition("/")
             hier = kv.get("h", "")
             under_top = hier.startswith("top.csgm_top")
+            mod = mod.split("__")[0]  # csgm_stream_check__W2b_Nz10 -> csgm_stream_check (all parametrisations)
             ident = (kind, mod, os.path.basename(kv.get("f", "")), int(kv.get("l", 0)), kv.get("n", ""), kv.get("o", ""))
             pts[(under_top,) + ident] += int(cnt)
+# every module regardless of where it ran: the same point under csgm_top and in a stage top is one
+merged = collections.defaultdict(int)
+for k, c in pts.items():
+    merged[(False,) + k[1:]] += c
 def waived(mod, sig):
     return next((r for r, why in CONSTANT if re.search(r, mod + " " + sig)), None)
 out = []
 unc = []
-def table(title, sel):
+def table(title, points, sel):
     per = collections.defaultdict(lambda: [0, 0, 0, 0, 0])  # lines hit, lines, toggles hit, toggles, waived
-    for k, c in pts.items():
+    for k, c in points.items():
         if not sel(k):
             continue
         _, kind, mod, f, l, n, o = k
@@ -96,21 +101,21 @@ def table(title, sel):
             p[3] += 1
             p[2] += c > 0
     out.append(title)
-    out.append(f"{'module':28s} {'lines':>14s} {'toggles (non-constant)':>26s} {'waived bits':>12s}")
+    out.append(f"{'module':28s} {'lines':>19s} {'toggle bits':>23s} {'waived':>8s}")
     tot = [0, 0, 0, 0, 0]
     for mod in sorted(per):
         p = per[mod]
         tot = [a + b for a, b in zip(tot, p)]
         lp = 100.0 * p[0] / p[1] if p[1] else 100.0
         tp = 100.0 * p[2] / p[3] if p[3] else 100.0
-        out.append(f"{mod:28s} {p[0]:6d}/{p[1]:<6d}{lp:5.1f}% {p[2]:9d}/{p[3]:<9d}{tp:5.1f}% {p[4]:12d}")
+        out.append(f"{mod:28s} {p[0]:6d}/{p[1]:<6d}{lp:6.1f}% {p[2]:8d}/{p[3]:<8d}{tp:6.1f}% {p[4]:8d}")
     lp = 100.0 * tot[0] / tot[1] if tot[1] else 100.0
     tp = 100.0 * tot[2] / tot[3] if tot[3] else 100.0
-    out.append(f"{'total':28s} {tot[0]:6d}/{tot[1]:<6d}{lp:5.1f}% {tot[2]:9d}/{tot[3]:<9d}{tp:5.1f}% {tot[4]:12d}")
+    out.append(f"{'total':28s} {tot[0]:6d}/{tot[1]:<6d}{lp:6.1f}% {tot[2]:8d}/{tot[3]:<8d}{tp:6.1f}% {tot[4]:8d}")
     out.append("")
     return lp, tp
-lp, tp = table(f"[{cfg}] csgm_top and every module below it (the csgm_top tests)", lambda k: k[0])
-table(f"[{cfg}] every module, stage tops included (all tests merged per module)", lambda k: True)
+lp, tp = table(f"[{cfg}] csgm_top and every module below it (the csgm_top tests)", pts, lambda k: k[0])
+table(f"[{cfg}] every module, stage tops included (all tests merged per module)", merged, lambda k: True)
 # what stays uncovered under csgm_top: lines, then toggle signals (bits grouped)
 sig = collections.defaultdict(list)
 for k, c in sorted(pts.items()):

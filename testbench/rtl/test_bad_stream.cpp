@@ -123,9 +123,15 @@ TEST_F(BadStreamRtl, ResetInTheMiddleOfAFrame) {
 
 TEST_F(BadStreamRtl, BadConfigurationIsRefused) {
   csgm::Runtime bad = rt;
-  bad.num_disp = Cfg::DispStep + 1;  // not a multiple of the step
+  for (const int nd : {Cfg::DispStep + 1, Cfg::DispStep + 2, Cfg::DispStep + 3}) {  // not multiples of the step
+    bad.num_disp = nd;
+    EXPECT_FALSE(r->configure(bad)) << "num_disp " << nd;
+    EXPECT_NE(r->errors() & kErrCfg, 0) << "num_disp " << nd;
+  }
+  bad = rt;
+  bad.p1 = Cfg::P2Max;
+  bad.p2 = Cfg::P2Max + 1;  // above the bound of the configuration
   EXPECT_FALSE(r->configure(bad));
-  EXPECT_NE(r->errors() & kErrCfg, 0);
   bad = rt;
   bad.p1 = 50;
   bad.p2 = 40;  // p1 > p2

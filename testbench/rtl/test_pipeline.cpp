@@ -91,6 +91,42 @@ TEST(PipelineRtlParams, BackToBackWithDifferentValues) {
   EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
 }
 
+/// The largest penalties on uncorrelated noise (left and right independent, so every cost is high):
+/// P1 from 64 up to P2 = P2Max, with and without the adaptive P2.  The penalty inputs' top bits and
+/// the high ranges of the path costs, their sums and the WTA's costs are reached here and nowhere
+/// else (the Verilator coverage of docs/reliability.md#coverage found them untoggled).
+TEST(PipelineRtlParams, LargestPenaltiesOnNoise) {
+  const uint64_t seed = csgm::test::seed();
+  Runner r(seed, kNoStalls);
+  r.reset();
+  Scoreboard sb("pipeline", seed);
+  std::mt19937_64 rng(seed);
+  size_t k = 0;
+  const int p1s[] = {Cfg::P2Max, 64, 64 + static_cast<int>(rng() % (Cfg::P2Max - 63)), 255};
+  for (int f = 0; f < 4; ++f) {
+    csgm::Runtime rt = default_runtime<Cfg>(Cfg::MaxWidth, Cfg::MaxHeight);
+    rt.p2 = Cfg::P2Max;
+    rt.p1 = p1s[f];
+    rt.p2_adaptive = f == 3;
+    rt.uniqueness = f == 2 ? 99 : 0;
+    csgm::GreyPair p;
+    p.width = rt.width;
+    p.height = rt.height;
+    for (int i = 0; i < rt.width * rt.height; ++i) {
+      p.left.push_back(static_cast<uint8_t>(rng()));
+      p.right.push_back(static_cast<uint8_t>(rng()));
+    }
+    const auto m = run_model<Cfg>(p, rt);
+    ASSERT_TRUE(r.configure(rt)) << "frame " << f << ": p1 " << rt.p1 << ", p2 " << rt.p2;
+    r.push(frame_beats(p));
+    ASSERT_TRUE(r.run_to(k + p.left.size())) << "frame " << f;
+    check_frame(sb, m, r.out(), k);
+    if (!sb.ok()) break;
+  }
+  EXPECT_EQ(r.errors(), 0);
+  EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
+}
+
 /// Edge geometries back to back under stalls: the narrowest frames, heights that are a multiple of
 /// the stripe height (the next frame's first stripe is written over the drain of the last one),
 /// one row more or less than a stripe, a single short stripe.
