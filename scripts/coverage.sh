@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Coverage of the RTL (Verilator line + toggle) and of the C++ model and command (gcov / gcovr),
+# Coverage of the RTL (Verilator line + toggle) and of the C++ model and command (gcov, read by lcov),
 # reported in docs/reliability.md#coverage.
 #
 #   scripts/coverage.sh rtl-small     csgm_top and the stage tops of `small`: the RTL tests of the
@@ -7,12 +7,12 @@
 #   scripts/coverage.sh rtl-default   csgm_top of `default`: PipelineRtlDefault.* (full-size pairs
 #                                     and a 640x480 frame) in build-cov-rtl/
 #   scripts/coverage.sh cpp           model/ and sim/ under ctest (labels model and cli, not full)
-#                                     with gcc --coverage in build-cov-cpp/, summarised by gcovr
+#                                     with gcc --coverage in build-cov-cpp/, gcov data read by lcov
 #   scripts/coverage.sh all           the three, one after the other (default)
 #
 # Results: build-cov-rtl/cov_<cfg>/summary.txt (per module: lines, toggles), uncovered.txt (every
 # line and toggle bit not reached, by module), annotated/ (verilator_coverage --annotate);
-# build-cov-cpp/gcovr/summary.txt (per directory and per file), gcovr/index.html.
+# build-cov-cpp/lcov/summary.txt (per directory and per file), lcov/html/index.html (genhtml).
 # Builds run under nice with CSGM_COV_JOBS jobs (default 2; tests run one at a time).
 # Exit code: non-zero when a build or a test fails, or when the targets below are missed with
 # CSGM_COV_ENFORCE=1 (csgm_top >= 95 % lines, >= 90 % toggles of non-constant signals;
@@ -185,6 +185,7 @@ if [ "$WHAT" = cpp ] || [ "$WHAT" = all ]; then
     { tail -30 "$CPP_BUILD.configure.log"; echo "coverage: configure of $CPP_BUILD failed" >&2; exit 1; }
   t0=$SECONDS
   nice -n 10 cmake --build "$CPP_BUILD" -j"$JOBS" --target csgm csgm_fault csgm_cli_tests csgm_model_tests \
+    csgm_fuzz_replay_config csgm_fuzz_replay_model \
     >"$CPP_BUILD.build.log" 2>&1 || { tail -30 "$CPP_BUILD.build.log"; echo "coverage: build failed" >&2; exit 1; }
   tb=$((SECONDS - t0))
   find "$CPP_BUILD" -name '*.gcda' -delete
@@ -192,34 +193,55 @@ if [ "$WHAT" = cpp ] || [ "$WHAT" = all ]; then
   (cd "$CPP_BUILD" && nice -n 10 ctest --output-on-failure -L "model|cli" -LE full) >"$CPP_BUILD.ctest.log" 2>&1 ||
     { tail -30 "$CPP_BUILD.ctest.log"; echo "coverage: tests failed (see $CPP_BUILD.ctest.log)" >&2; exit 1; }
   tt=$((SECONDS - t0))
-  mkdir -p "$CPP_BUILD/gcovr"
-  # gcov of every object; only the sources below model/ and sim/ (generated files excluded)
-  (cd "$CPP_BUILD" && gcovr -r "$ROOT" --object-directory "$CPP_BUILD" -f "$ROOT/model/" -f "$ROOT/sim/" \
-     --exclude-unreachable-branches --print-summary --json-summary "$CPP_BUILD/gcovr/summary.json" \
-     --html-details "$CPP_BUILD/gcovr/index.html" -j "$JOBS") >"$CPP_BUILD/gcovr/gcovr.log" 2>&1 ||
-    { tail -30 "$CPP_BUILD/gcovr/gcovr.log"; echo "coverage: gcovr failed" >&2; exit 1; }
-  python3 - "$CPP_BUILD/gcovr/summary.json" <<'PY' | tee "$CPP_BUILD/gcovr/summary.txt"
-import collections, json, sys
-j = json.load(open(sys.argv[1]))
+  # lcov per object folder: ccache (CCACHE_BASEDIR) makes the compiler record source paths relative
+  # to the folder the compiler ran in (the part before /CMakeFiles/), which gcovr cannot resolve
+  OUTC=$CPP_BUILD/lcov
+  rm -rf "$OUTC"
+  mkdir -p "$OUTC/parts"
+  i=0
+  while IFS= read -r d; do
+    [ -n "$(find "$d" -name '*.gcda' -print -quit)" ] || continue
+    i=$((i + 1))
+    nice -n 10 lcov -q -c -d "$d" -b "${d%%/CMakeFiles/*}" -o "$OUTC/parts/$i.info" 2>>"$OUTC/lcov.log" ||
+      { tail -5 "$OUTC/lcov.log"; echo "coverage: lcov failed on $d" >&2; exit 1; }
+  done < <(find "$CPP_BUILD" -type d -name '*.dir' -path '*/CMakeFiles/*' ! -path '*.dir/*')
+  args=()
+  for f in "$OUTC"/parts/*.info; do args+=(-a "$f"); done
+  lcov -q "${args[@]}" -o "$OUTC/all.info" 2>>"$OUTC/lcov.log"
+  lcov -q --extract "$OUTC/all.info" "$ROOT/model/*" "$ROOT/sim/*" -o "$OUTC/model_sim.info" 2>>"$OUTC/lcov.log"
+  genhtml -q "$OUTC/model_sim.info" -o "$OUTC/html" --prefix "$ROOT" >>"$OUTC/lcov.log" 2>&1 || true
+  python3 - "$OUTC/model_sim.info" "$ROOT" <<'PY' | tee "$OUTC/summary.txt"
+import collections, sys
+root = sys.argv[2].rstrip("/") + "/"
+files, cur = {}, None
+for line in open(sys.argv[1]):
+    line = line.strip()
+    if line.startswith("SF:"):
+        cur = line[3:]
+        files.setdefault(cur, {})
+    elif line.startswith("DA:") and cur:
+        ln, cnt = line[3:].split(",")[:2]
+        files[cur][int(ln)] = files[cur].get(int(ln), 0) + int(cnt)
 per = collections.defaultdict(lambda: [0, 0])
 rows = []
-for f in j["files"]:
-    name = f["filename"]
+for f, d in files.items():
+    name = f[len(root):] if f.startswith(root) else f
     parts = name.split("/")
     group = "/".join(parts[:2]) if len(parts) > 2 else parts[0]
-    per[group][0] += f["line_covered"]
-    per[group][1] += f["line_total"]
-    rows.append((name, f["line_covered"], f["line_total"]))
-print(f"{'directory':24s} {'lines':>18s}")
+    c, t = sum(1 for v in d.values() if v > 0), len(d)
+    per[group][0] += c
+    per[group][1] += t
+    rows.append((name, c, t))
+print(f"{'directory':24s} {'lines':>20s}")
 for g in sorted(per):
     c, t = per[g]
-    print(f"{g:24s} {c:7d}/{t:<7d} {100.0 * c / t if t else 100:5.1f}%")
+    print(f"{g:24s} {c:7d}/{t:<7d} {100.0 * c / t if t else 100:6.1f}%")
 print()
-print(f"{'file':48s} {'lines':>18s}")
+print(f"{'file':52s} {'lines':>20s}")
 for name, c, t in sorted(rows):
-    print(f"{name:48s} {c:7d}/{t:<7d} {100.0 * c / t if t else 100:5.1f}%")
+    print(f"{name:52s} {c:7d}/{t:<7d} {100.0 * c / t if t else 100:6.1f}%")
 PY
-  echo "coverage: C++ build ${tb} s, tests ${tt} s" | tee "$CPP_BUILD/gcovr/time.txt"
+  echo "coverage: C++ build ${tb} s, tests ${tt} s" | tee "$OUTC/time.txt"
 fi
 
 if [ "$ENFORCE" = 1 ]; then
@@ -230,9 +252,9 @@ if [ "$ENFORCE" = 1 ]; then
     python3 -c "import sys; sys.exit(0 if $l >= 95 and $t >= 90 else 1)" ||
       { echo "coverage: $f: csgm_top lines $l % (target 95), toggles $t % (target 90)" >&2; fail=1; }
   done
-  if [ -f "$ROOT/build-cov-cpp/gcovr/summary.txt" ]; then
+  if [ -f "$ROOT/build-cov-cpp/lcov/summary.txt" ]; then
     for g in model/include model/ref; do
-      p=$(awk -v g="$g" '$1 == g { sub("%", "", $3); print $3 }' "$ROOT/build-cov-cpp/gcovr/summary.txt")
+      p=$(awk -v g="$g" '$1 == g { sub("%", "", $3); print $3 }' "$ROOT/build-cov-cpp/lcov/summary.txt")
       python3 -c "import sys; sys.exit(0 if ${p:-0} >= 90 else 1)" ||
         { echo "coverage: $g lines ${p:-?} % (target 90)" >&2; fail=1; }
     done
