@@ -4,7 +4,7 @@
 #                         the build (the target is part of `all`)
 #   HlsKernelStyle.Kernels       kernel_style.py over the kernel sources (label hls)
 #   HlsKernelStyle.SelfTest.*    both layers fire on the bad samples of testbench/hls/style_samples
-set(CSGM_KERNEL_CHECK_FLAGS -std=c++17 -fno-exceptions -fno-rtti -Werror=vla -Werror=infinite-recursion
+set(CSGM_KERNEL_CHECK_FLAGS -std=c++14 -fno-exceptions -fno-rtti -Werror=vla -Werror=infinite-recursion
     -Wno-unused-label -DCSGM_KERNEL_CHECK=1)
 add_library(csgm_kernel_check OBJECT kernel_check.cpp)
 target_compile_options(csgm_kernel_check PRIVATE ${CSGM_KERNEL_CHECK_FLAGS})

@@ -17,7 +17,9 @@
 #include "csgm/wta.hpp"
 #include "csgm_top.hpp"
 
-namespace csgm::hls_top {
+namespace csgm {
+inline namespace CSGM_TYPE_NS {
+namespace hls_top {
 #define CSGM_KERNEL_CHECK_TOP(C) \
   template void top<params::C>(stream<AxisPair>&, stream<AxisDisp>&, stream<AxisAux>&, const Runtime&, bool);
 CSGM_KERNEL_CHECK_TOP(Small)
@@ -28,4 +30,6 @@ CSGM_KERNEL_CHECK_TOP(TCs)
 CSGM_KERNEL_CHECK_TOP(TChk)
 CSGM_KERNEL_CHECK_TOP(Sad5x5)
 #undef CSGM_KERNEL_CHECK_TOP
-}  // namespace csgm::hls_top
+}  // namespace hls_top
+}  // namespace CSGM_TYPE_NS
+}  // namespace csgm

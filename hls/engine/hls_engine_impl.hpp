@@ -11,7 +11,8 @@
 #include "csgm/engine.hpp"
 #include "csgm_top.hpp"
 
-namespace csgm::detail {
+namespace csgm {
+namespace detail {
 
 template <class Cfg>
 class HlsEngineImpl final : public Engine {
@@ -30,7 +31,9 @@ class HlsEngineImpl final : public Engine {
     stream<AxisPair> s_axis("s_axis");
     stream<AxisDisp> m_axis("m_axis");
     stream<AxisAux> m_aux("m_axis_aux");
-    s_axis.reserve(n);
+#if !CSGM_HLS
+    s_axis.reserve(n);  // the native C-simulation stream only
+#endif
     for (int y = 0; y < p.height; ++y)
       for (int x = 0; x < p.width; ++x) {
         const size_t i = static_cast<size_t>(y) * p.width + x;
@@ -63,6 +66,7 @@ class HlsEngineImpl final : public Engine {
     r.framing_errors = 0;
     r.stats["out_sideband_errors"] = static_cast<double>(sideband_errors);
     r.stats["c_simulation"] = 1;
+    r.stats["vendor_types"] = CSGM_HLS;  // 1: ap_uint / hls::stream (csgm::vendor::), 0: native
     return r;
   }
 
@@ -74,4 +78,5 @@ class HlsEngineImpl final : public Engine {
   ConfigInfo info_;
 };
 
-}  // namespace csgm::detail
+}  // namespace detail
+}  // namespace csgm

@@ -8,11 +8,15 @@
 #error "define CSGM_HLS_CONFIG as a configuration struct of csgm_params.hpp, e.g. -DCSGM_HLS_CONFIG=Default"
 #endif
 
-namespace csgm::hls_top {
+namespace csgm {
+inline namespace CSGM_TYPE_NS {
+namespace hls_top {
 using TopConfig = params::CSGM_HLS_CONFIG;
 // the one explicit instantiation of this translation unit
 template void top<TopConfig>(stream<AxisPair>&, stream<AxisDisp>&, stream<AxisAux>&, const Runtime&, bool);
-}  // namespace csgm::hls_top
+}  // namespace hls_top
+}  // namespace CSGM_TYPE_NS
+}  // namespace csgm
 
 void csgm_top(csgm::stream<csgm::AxisPair>& s_axis, csgm::stream<csgm::AxisDisp>& m_axis,
               csgm::stream<csgm::AxisAux>& m_axis_aux, int width, int height, int num_disp, int p1, int p2,

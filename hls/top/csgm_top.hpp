@@ -35,23 +35,26 @@
 #include "csgm/types.hpp"
 #include "csgm/wta.hpp"
 
-// Memory kinds of the large buffers (Vitis BIND_STORAGE impl=): the synthesis inputs
-// (`csgm synth`) pass -DCSGM_HLS_STRIPE_IMPL=uram where the stripe buffer is large.
-#ifndef CSGM_HLS_STRIPE_IMPL
-#define CSGM_HLS_STRIPE_IMPL bram
+// Memory kinds of the large buffers (Vitis BIND_STORAGE impl=).  CSGM_PRAGMA passes its text
+// through unexpanded, so a memory kind cannot be a macro inside the pragma: the kind is chosen here
+// between whole pragma texts.  The synthesis inputs (`csgm synth`) pass -DCSGM_HLS_STRIPE_URAM=1
+// where the stripe buffer is large (and -DCSGM_HLS_REORDER_URAM=1 may be given by hand).
+#if defined(CSGM_HLS_STRIPE_URAM) && CSGM_HLS_STRIPE_URAM
+#define CSGM_BIND_STRIPE(var) CSGM_PRAGMA(HLS BIND_STORAGE variable = var type = ram_s2p impl = uram)
+#else
+#define CSGM_BIND_STRIPE(var) CSGM_PRAGMA(HLS BIND_STORAGE variable = var type = ram_s2p impl = bram)
 #endif
-#ifndef CSGM_HLS_REORDER_IMPL
-#define CSGM_HLS_REORDER_IMPL bram
+#if defined(CSGM_HLS_REORDER_URAM) && CSGM_HLS_REORDER_URAM
+#define CSGM_BIND_REORDER(var) CSGM_PRAGMA(HLS BIND_STORAGE variable = var type = ram_t2p impl = uram)
+#else
+#define CSGM_BIND_REORDER(var) CSGM_PRAGMA(HLS BIND_STORAGE variable = var type = ram_t2p impl = bram)
 #endif
-#ifndef CSGM_HLS_LINE_IMPL
-#define CSGM_HLS_LINE_IMPL bram
-#endif
-// FIFO depth of the channels between the processes (a linear chain: depth 2 cannot deadlock).
-#ifndef CSGM_HLS_FIFO_DEPTH
-#define CSGM_HLS_FIFO_DEPTH 2
-#endif
+#define CSGM_BIND_LINE(var) CSGM_PRAGMA(HLS BIND_STORAGE variable = var type = ram_t2p impl = bram)
+// The FIFOs between the processes have depth 2 (a linear chain: depth 2 cannot deadlock); written
+// as a literal in the STREAM pragmas of top<Cfg>.
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 /// The top's AXI4-Stream beat types (csgm::axis_t, hw_types.hpp).
 using AxisPair = axis_t<16>;  // {right, left}
@@ -147,8 +150,8 @@ template <class Cfg>
 void census_proc(stream<PixelBeat>& in, stream<CensusTok>& out, const Runtime& rt) {
   CSGM_PRAGMA(HLS INLINE off)
   static CensusState<Cfg> st;
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.left type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.right type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
+  CSGM_BIND_LINE(st.left)
+  CSGM_BIND_LINE(st.right)
   census<Cfg>(in, out, rt, st);
 }
 
@@ -166,8 +169,8 @@ void cost_sad_proc(stream<PixelBeat>& in, stream<CostTok<Cfg>>& out, const Runti
   static CostSadState<Cfg> st;
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.left complete dim = 1)
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.right complete dim = 1)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.left type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.right type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
+  CSGM_BIND_LINE(st.left)
+  CSGM_BIND_LINE(st.right)
   cost_sad<Cfg>(in, out, rt, st);
 }
 
@@ -178,9 +181,9 @@ void aggregate_proc(stream<CostTok<Cfg>>& in, stream<AggTok<Cfg>>& out, const Ru
   // stripe buffer: one memory per disparity lane, read and written at the same address in a slot
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.sb_cost complete dim = 2)
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.sb_fwd complete dim = 2)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.sb_cost type = ram_s2p impl = CSGM_HLS_STRIPE_IMPL)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.sb_fwd type = ram_s2p impl = CSGM_HLS_STRIPE_IMPL)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.sb_grey type = ram_s2p impl = CSGM_HLS_STRIPE_IMPL)
+  CSGM_BIND_STRIPE(st.sb_cost)
+  CSGM_BIND_STRIPE(st.sb_fwd)
+  CSGM_BIND_STRIPE(st.sb_grey)
   // path line buffers: one memory per (direction, row parity), a whole path vector per word
   CSGM_PRAGMA(HLS AGGREGATE variable = st.fwd_row)
   CSGM_PRAGMA(HLS AGGREGATE variable = st.bwd_row)
@@ -188,8 +191,8 @@ void aggregate_proc(stream<CostTok<Cfg>>& in, stream<AggTok<Cfg>>& out, const Ru
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.fwd_row complete dim = 2)
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.bwd_row complete dim = 1)
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.bwd_row complete dim = 2)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.fwd_row type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.bwd_row type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
+  CSGM_BIND_LINE(st.fwd_row)
+  CSGM_BIND_LINE(st.bwd_row)
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.fwd_grey complete dim = 1)
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.bwd_grey complete dim = 1)
   // LR / RL recurrences and the P2 table (read by every path unit in the same slot): registers
@@ -211,10 +214,10 @@ void lr_check_proc(stream<WtaTok<Cfg>>& in, stream<DispTok>& out, const Runtime&
   static LrCheckState<Cfg> st;
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.wbest complete dim = 1)
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.wdisp complete dim = 1)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.word type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.dint type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.conf type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.rdisp type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
+  CSGM_BIND_LINE(st.word)
+  CSGM_BIND_LINE(st.dint)
+  CSGM_BIND_LINE(st.conf)
+  CSGM_BIND_LINE(st.rdisp)
   lr_check<Cfg>(in, out, rt, st);
 }
 
@@ -222,8 +225,8 @@ template <class Cfg>
 void reorder_proc(stream<DispTok>& in, stream<DispTok>& out, const Runtime& rt) {
   CSGM_PRAGMA(HLS INLINE off)
   static ReorderState<Cfg> st;
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.word type = ram_t2p impl = CSGM_HLS_REORDER_IMPL)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.conf type = ram_t2p impl = CSGM_HLS_REORDER_IMPL)
+  CSGM_BIND_REORDER(st.word)
+  CSGM_BIND_REORDER(st.conf)
   reorder<Cfg>(in, out, rt, st);
 }
 
@@ -231,9 +234,10 @@ template <class Cfg>
 void fill_proc(stream<DispTok>& in, stream<DispTok>& out, stream<DispTok>& unfilled, const Runtime& rt) {
   CSGM_PRAGMA(HLS INLINE off)
   static FillState<Cfg> st;
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.row type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.conf type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.right type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
+  CSGM_BIND_LINE(st.word)
+  CSGM_BIND_LINE(st.conf)
+  CSGM_BIND_LINE(st.run)
+  CSGM_BIND_LINE(st.run_end)
   fill<Cfg>(in, out, unfilled, rt, st);
 }
 
@@ -242,8 +246,25 @@ void median_proc(stream<DispTok>& in, stream<OutBeat>& out, const Runtime& rt) {
   CSGM_PRAGMA(HLS INLINE off)
   static MedianState<Cfg> st;
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.rows complete dim = 1)
-  CSGM_PRAGMA(HLS BIND_STORAGE variable = st.rows type = ram_t2p impl = CSGM_HLS_LINE_IMPL)
+  CSGM_BIND_LINE(st.rows)
   median<Cfg>(in, out, rt, st);
+}
+
+/// The matching-cost processes, chosen at compile time (inlined into the DATAFLOW region, so the
+/// region holds census_proc + cost_proc or cost_sad_proc; s_census is unused with SAD).
+template <class Cfg>
+inline void cost_front(stream<PixelBeat>& s_pix, stream<CensusTok>& s_census, stream<CostTok<Cfg>>& s_cost,
+                       const Runtime& rt, Tag<true>) {
+  CSGM_PRAGMA(HLS INLINE)
+  census_proc<Cfg>(s_pix, s_census, rt);
+  cost_proc<Cfg>(s_census, s_cost, rt);
+}
+template <class Cfg>
+inline void cost_front(stream<PixelBeat>& s_pix, stream<CensusTok>& s_census, stream<CostTok<Cfg>>& s_cost,
+                       const Runtime& rt, Tag<false>) {
+  CSGM_PRAGMA(HLS INLINE)
+  (void)s_census;
+  cost_sad_proc<Cfg>(s_pix, s_cost, rt);
 }
 
 /// One frame: width*height beats in on s_axis, width*height words out on m_axis (and on
@@ -264,23 +285,18 @@ void top(stream<AxisPair>& s_axis, stream<AxisDisp>& m_axis, stream<AxisAux>& m_
   stream<DispTok> s_filled("fill");
   stream<DispTok> s_unfilled("unfilled");
   stream<OutBeat> s_out("median");
-  CSGM_PRAGMA(HLS STREAM variable = s_pix depth = CSGM_HLS_FIFO_DEPTH)
-  CSGM_PRAGMA(HLS STREAM variable = s_census depth = CSGM_HLS_FIFO_DEPTH)
-  CSGM_PRAGMA(HLS STREAM variable = s_cost depth = CSGM_HLS_FIFO_DEPTH)
-  CSGM_PRAGMA(HLS STREAM variable = s_agg depth = CSGM_HLS_FIFO_DEPTH)
-  CSGM_PRAGMA(HLS STREAM variable = s_wta depth = CSGM_HLS_FIFO_DEPTH)
-  CSGM_PRAGMA(HLS STREAM variable = s_lr depth = CSGM_HLS_FIFO_DEPTH)
-  CSGM_PRAGMA(HLS STREAM variable = s_ordered depth = CSGM_HLS_FIFO_DEPTH)
-  CSGM_PRAGMA(HLS STREAM variable = s_filled depth = CSGM_HLS_FIFO_DEPTH)
-  CSGM_PRAGMA(HLS STREAM variable = s_unfilled depth = CSGM_HLS_FIFO_DEPTH)
-  CSGM_PRAGMA(HLS STREAM variable = s_out depth = CSGM_HLS_FIFO_DEPTH)
+  CSGM_PRAGMA(HLS STREAM variable = s_pix depth = 2)
+  CSGM_PRAGMA(HLS STREAM variable = s_census depth = 2)
+  CSGM_PRAGMA(HLS STREAM variable = s_cost depth = 2)
+  CSGM_PRAGMA(HLS STREAM variable = s_agg depth = 2)
+  CSGM_PRAGMA(HLS STREAM variable = s_wta depth = 2)
+  CSGM_PRAGMA(HLS STREAM variable = s_lr depth = 2)
+  CSGM_PRAGMA(HLS STREAM variable = s_ordered depth = 2)
+  CSGM_PRAGMA(HLS STREAM variable = s_filled depth = 2)
+  CSGM_PRAGMA(HLS STREAM variable = s_unfilled depth = 2)
+  CSGM_PRAGMA(HLS STREAM variable = s_out depth = 2)
   axis_in<Cfg>(s_axis, s_pix, rt);
-  if constexpr (Cfg::Cost == params::CostKind::Census) {
-    census_proc<Cfg>(s_pix, s_census, rt);
-    cost_proc<Cfg>(s_census, s_cost, rt);
-  } else {
-    cost_sad_proc<Cfg>(s_pix, s_cost, rt);
-  }
+  cost_front<Cfg>(s_pix, s_census, s_cost, rt, Tag<Cfg::Cost == params::CostKind::Census>());
   aggregate_proc<Cfg>(s_cost, s_agg, rt);
   wta_proc<Cfg>(s_agg, s_wta, rt);
   lr_check_proc<Cfg>(s_wta, s_lr, rt);
@@ -292,10 +308,12 @@ void top(stream<AxisPair>& s_axis, stream<AxisDisp>& m_axis, stream<AxisAux>& m_
 }
 
 }  // namespace hls_top
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm
 
 /// The HLS tool's top function (defined in hls/top/csgm_top.cpp for the configuration
-/// CSGM_HLS_CONFIG).  Its signature does not depend on the configuration.
+/// CSGM_HLS_CONFIG; its parameter types carry the type mode's namespace, csgm::vendor:: or
+/// csgm::native::).  Its signature does not depend on the configuration.
 void csgm_top(csgm::stream<csgm::AxisPair>& s_axis, csgm::stream<csgm::AxisDisp>& m_axis,
               csgm::stream<csgm::AxisAux>& m_axis_aux, int width, int height, int num_disp, int p1, int p2,
               bool p2_adaptive, int uniqueness, bool lr_check, int lr_tol, bool subpixel, bool median, bool fill,

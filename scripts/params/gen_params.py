@@ -237,7 +237,10 @@ COST_ID = {"census": 0, "sad": 1}
 
 
 def gen_cpp(cfgs, synth):
-    L = [f"// {HEADER}", "#pragma once", "", "namespace csgm::params {", "",
+    # C++14 (the HLS kernels include this header; docs/hls.md "C++ standard"): no nested namespace
+    # definition, no inline variables; the census offsets are also given as constexpr functions,
+    # which a C++14 kernel can index with a loop counter without odr-using the static arrays
+    L = [f"// {HEADER}", "#pragma once", "", "namespace csgm {", "namespace params {", "",
          "enum class CensusPattern : int { Dense = 0, CenterSymmetric = 1, Checker = 2 };",
          "enum class CostKind : int { Census = 0, Sad = 1 };", ""]
     for d in cfgs.values():
@@ -262,6 +265,8 @@ def gen_cpp(cfgs, synth):
             f"  static constexpr int CensusBits = {d['census_bits']};",
             f"  static constexpr int CensusDx[CensusBits] = {{{dx}}};",
             f"  static constexpr int CensusDy[CensusBits] = {{{dy}}};",
+            f"  static constexpr int census_dx(int k) {{ constexpr int v[CensusBits] = {{{dx}}}; return v[k]; }}",
+            f"  static constexpr int census_dy(int k) {{ constexpr int v[CensusBits] = {{{dy}}}; return v[k]; }}",
             f"  static constexpr CostKind Cost = CostKind::{'Census' if d['cost'] == 'census' else 'Sad'};",
             f"  static constexpr const char* CostName = \"{d['cost']}\";",
             f"  static constexpr int SadShift = {d['sad_shift']};",
@@ -316,13 +321,13 @@ def gen_cpp(cfgs, synth):
     names = " ".join(f"X({camel(n)})" for n in cfgs)
     L += ["// X-macro over every configuration, in file order", f"#define CSGM_FOR_EACH_CONFIG(X) {names}", ""]
     L += ["// the output disparity word (docs/fixed_point.md s11), the same in every configuration",
-          "inline constexpr int DispWordBits = 16;",
-          "inline constexpr int DispWordFracBits = 4;",
-          "inline constexpr int DispInvalidWord = 0xFFFF;", ""]
-    L += [f"inline constexpr const char* SynthPartXcup = \"{synth.get('part_xcup', '')}\";",
-          f"inline constexpr const char* SynthPartXc7 = \"{synth.get('part_xc7', '')}\";",
-          f"inline constexpr double SynthClockNs = {float(synth.get('clock_ns', 5.0))};", ""]
-    L += ["}  // namespace csgm::params", ""]
+          "constexpr int DispWordBits = 16;",
+          "constexpr int DispWordFracBits = 4;",
+          "constexpr int DispInvalidWord = 0xFFFF;", ""]
+    L += [f"constexpr const char* SynthPartXcup = \"{synth.get('part_xcup', '')}\";",
+          f"constexpr const char* SynthPartXc7 = \"{synth.get('part_xc7', '')}\";",
+          f"constexpr double SynthClockNs = {float(synth.get('clock_ns', 5.0))};", ""]
+    L += ["}  // namespace params", "}  // namespace csgm", ""]
     return "\n".join(L)
 
 

@@ -23,6 +23,7 @@
 #include "csgm/types.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 template <class Cfg>
 struct AggregateState {
@@ -63,7 +64,7 @@ inline void fwd_pixel(const CostTok<Cfg>& t, int x, int y, int a, const Runtime&
   // LR from (x-1, y)
   {
     const bool v = x >= 1;
-    const int p2e = v ? st.p2.p2e[iabs(g - st.fwd_gleft)] : 0;
+    const int p2e = v ? st.p2.at(iabs(g - st.fwd_gleft)) : 0;
     sgm_path<Cfg>(t.c, st.fwd_h[st.fwd_hi], v, p1, p2e, nd, st.fwd_h[st.fwd_hi ^ 1]);
     st.fwd_hi ^= 1;
   }
@@ -71,16 +72,16 @@ inline void fwd_pixel(const CostTok<Cfg>& t, int x, int y, int a, const Runtime&
   if (P8) {
     // TL from (x-1, y-1)
     const bool vtl = y >= 1 && x >= 1;
-    const int p2tl = vtl ? st.p2.p2e[iabs(g - st.fwd_grey[prv][x - 1])] : 0;
+    const int p2tl = vtl ? st.p2.at(iabs(g - st.fwd_grey[prv][x - 1])) : 0;
     sgm_path<Cfg>(t.c, st.fwd_row[0][prv][vtl ? x - 1 : x], vtl, p1, p2tl, nd, st.fwd_row[0][cur][x]);
     // TR from (x+1, y-1)
     const bool vtr = y >= 1 && x <= w - 2;
-    const int p2tr = vtr ? st.p2.p2e[iabs(g - st.fwd_grey[prv][x + 1])] : 0;
+    const int p2tr = vtr ? st.p2.at(iabs(g - st.fwd_grey[prv][x + 1])) : 0;
     sgm_path<Cfg>(t.c, st.fwd_row[2][prv][vtr ? x + 1 : x], vtr, p1, p2tr, nd, st.fwd_row[2][cur][x]);
   }
   // T from (x, y-1)
   const bool vt = y >= 1;
-  const int p2t = vt ? st.p2.p2e[iabs(g - st.fwd_grey[prv][x])] : 0;
+  const int p2t = vt ? st.p2.at(iabs(g - st.fwd_grey[prv][x])) : 0;
   sgm_path<Cfg>(t.c, st.fwd_row[1][prv][x], vt, p1, p2t, nd, st.fwd_row[1][cur][x]);
   // forward sum into the stripe buffer
   uint_t<16>* f = st.sb_fwd[a];
@@ -116,7 +117,7 @@ inline void bwd_pixel(int x, int y, int e, int a, bool emit, stream<AggTok<Cfg>>
   // RL from (x+1, y)
   {
     const bool v = x <= w - 2;
-    const int p2e = v ? st.p2.p2e[iabs(g - st.bwd_gright)] : 0;
+    const int p2e = v ? st.p2.at(iabs(g - st.bwd_gright)) : 0;
     sgm_path<Cfg>(c, st.bwd_h[st.bwd_hi], v, p1, p2e, nd, st.bwd_h[st.bwd_hi ^ 1]);
     st.bwd_hi ^= 1;
   }
@@ -124,15 +125,15 @@ inline void bwd_pixel(int x, int y, int e, int a, bool emit, stream<AggTok<Cfg>>
   if (P8) {
     // BR from (x+1, y+1)
     const bool vbr = below && x <= w - 2;
-    const int p2br = vbr ? st.p2.p2e[iabs(g - st.bwd_grey[prv][x + 1])] : 0;
+    const int p2br = vbr ? st.p2.at(iabs(g - st.bwd_grey[prv][x + 1])) : 0;
     sgm_path<Cfg>(c, st.bwd_row[0][prv][vbr ? x + 1 : x], vbr, p1, p2br, nd, st.bwd_row[0][cur][x]);
     // BL from (x-1, y+1)
     const bool vbl = below && x >= 1;
-    const int p2bl = vbl ? st.p2.p2e[iabs(g - st.bwd_grey[prv][x - 1])] : 0;
+    const int p2bl = vbl ? st.p2.at(iabs(g - st.bwd_grey[prv][x - 1])) : 0;
     sgm_path<Cfg>(c, st.bwd_row[2][prv][vbl ? x - 1 : x], vbl, p1, p2bl, nd, st.bwd_row[2][cur][x]);
   }
   // B from (x, y+1)
-  const int p2b = below ? st.p2.p2e[iabs(g - st.bwd_grey[prv][x])] : 0;
+  const int p2b = below ? st.p2.at(iabs(g - st.bwd_grey[prv][x])) : 0;
   sgm_path<Cfg>(c, st.bwd_row[1][prv][x], below, p1, p2b, nd, st.bwd_row[1][cur][x]);
   st.bwd_grey[cur][x] = fit<8>(g);
   st.bwd_gright = g;
@@ -240,6 +241,17 @@ agg_slot_loop:
   }
 }
 
+template <class Cfg>
+inline void aggregate_schedule(stream<CostTok<Cfg>>& in, stream<AggTok<Cfg>>& out, const Runtime& rt,
+                               AggregateState<Cfg>& st, Tag<true>) {
+  aggregate_interleaved<Cfg>(in, out, rt, st);
+}
+template <class Cfg>
+inline void aggregate_schedule(stream<CostTok<Cfg>>& in, stream<AggTok<Cfg>>& out, const Runtime& rt,
+                               AggregateState<Cfg>& st, Tag<false>) {
+  aggregate_sequential<Cfg>(in, out, rt, st);
+}
+
 }  // namespace detail
 
 template <class Cfg>
@@ -248,10 +260,9 @@ void aggregate(stream<CostTok<Cfg>>& in, stream<AggTok<Cfg>>& out, const Runtime
   st.p2.build(rt.p1, rt.p2, rt.p2_adaptive);
   st.fwd_hi = st.bwd_hi = 0;
   st.fwd_gleft = st.bwd_gright = 0;
-  if constexpr (Cfg::StripeOverlap == 0)
-    detail::aggregate_interleaved<Cfg>(in, out, rt, st);
-  else
-    detail::aggregate_sequential<Cfg>(in, out, rt, st);
+  // the schedule is chosen at compile time (tag dispatch: the kernels are C++14, no if constexpr)
+  detail::aggregate_schedule<Cfg>(in, out, rt, st, Tag<Cfg::StripeOverlap == 0>());
 }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm

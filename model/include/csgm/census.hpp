@@ -8,6 +8,7 @@
 #include "csgm/types.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 template <class Cfg>
 struct CensusState {
@@ -27,11 +28,11 @@ inline uint64_t census_word(const uint_t<8>* const* rows, int x, int w, bool int
 census_bits:
   for (int k = 0; k < Cfg::CensusBits; ++k) {
     CSGM_PRAGMA(HLS UNROLL)
-    const int dx = Cfg::CensusDx[k], dy = Cfg::CensusDy[k];
+    const int dx = Cfg::census_dx(k), dy = Cfg::census_dy(k);
     const uint_t<8>* rq = rows[Ry + dy];
     const int qx = x + dx;
     int bit = 0;
-    if constexpr (Cfg::Pattern == params::CensusPattern::CenterSymmetric) {
+    if (Cfg::Pattern == params::CensusPattern::CenterSymmetric) {
       const uint_t<8>* rm = rows[Ry - dy];
       const int mx = x - dx;
       if (interior || (rq && rm && qx >= 0 && qx < w && mx >= 0 && mx < w)) bit = rq[qx] < rm[mx];
@@ -86,4 +87,5 @@ census_row_loop:
   }
 }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm

@@ -8,6 +8,7 @@
 #include "csgm/types.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 template <class Cfg>
 struct CostState {
@@ -54,4 +55,5 @@ cost_row_loop:
   }
 }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm

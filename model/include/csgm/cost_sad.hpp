@@ -10,6 +10,7 @@
 #include "csgm/types.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 template <class Cfg>
 struct CostSadState {
@@ -74,4 +75,5 @@ sad_row_loop:
   }
 }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm

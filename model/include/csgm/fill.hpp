@@ -6,6 +6,7 @@
 #include "csgm/types.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 template <class Cfg>
 struct FillState {
@@ -73,4 +74,5 @@ fill_slot_loop:
   }
 }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm

@@ -1,7 +1,8 @@
 // Exact-width types and streams for the HLS-style model.
 //
 // Under an HLS tool (define CSGM_VENDOR_HLS, or __SYNTHESIS__ is set by the tool) these map to
-// ap_uint<N> and hls::stream<T>.  Otherwise they map to plain C++ with identical arithmetic: every
+// ap_uint<N> and hls::stream<T> (the vendor's ap_int.h; hls_stream.h and ap_axi_sdata.h from Vitis
+// HLS or, where those are absent, hls/vendor_compat).  Otherwise they map to plain C++ with identical arithmetic: every
 // kernel computes in `int`/`uint64_t` temporaries whose ranges are proven in docs/fixed_point.md and
 // stores through csgm::fit<W>() which, in checked builds (CSGM_CHECK_WIDTHS), verifies the value fits
 // W bits, so a value that would be truncated by ap_uint<W> is caught here too.
@@ -14,8 +15,10 @@
 #include <ap_int.h>
 #include <hls_stream.h>
 #define CSGM_HLS 1
+#define CSGM_TYPE_NS vendor
 #else
 #define CSGM_HLS 0
+#define CSGM_TYPE_NS native
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -24,15 +27,23 @@
 #include <vector>
 #endif
 
-// Pragmas pass through to an HLS tool and vanish for g++.
-#define CSGM_PRAGMA_STR(x) _Pragma(#x)
+// Pragmas pass through to an HLS tool and vanish for the native build.  The argument is
+// stringised as written, without macro expansion (ap_common.h defines INLINE, and a pragma's text
+// must reach the tool as it stands in the source): `_Pragma(#x)` directly, no helper macro between.
 #if CSGM_HLS
-#define CSGM_PRAGMA(x) CSGM_PRAGMA_STR(x)
+#define CSGM_PRAGMA(x) _Pragma(#x)
 #else
 #define CSGM_PRAGMA(x)
 #endif
 
+// Everything whose layout or body depends on the type mode (uint_t, stream, the tokens, the stage
+// states and functions, the HLS top) lives in an inline namespace named after the mode:
+// csgm::native (plain C++ types) or csgm::vendor (ap_uint, hls::stream).  Code still writes
+// csgm::PixelBeat; the linker sees csgm::native::PixelBeat and csgm::vendor::PixelBeat, so the
+// `hls` engine (vendor types) and the model engine (native types) can be linked into one binary
+// without two different definitions of one name (docs/hls.md, "Type modes").
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 #if CSGM_HLS
 template <int W>
@@ -91,6 +102,9 @@ class stream {
   }
   void reserve(std::size_t n) { q_.reserve(n); }
   const std::string& name() const { return name_; }
+  bool full() const { return false; }  // unbounded, as in C simulation
+  void operator>>(T& v) { v = read(); }
+  void operator<<(const T& v) { write(v); }
 
  private:
   std::vector<T> q_;
@@ -147,7 +161,7 @@ popcount_loop:
 #else
   // portable build: SWAR bit count in the word's own width, so a vectorising compiler packs as
   // many lanes as fit (no popcnt instruction assumed)
-  if constexpr (W <= 32) {
+  if (W <= 32) {
     uint32_t u = static_cast<uint32_t>(v);
     u = u - ((u >> 1) & 0x55555555U);
     u = (u & 0x33333333U) + ((u >> 2) & 0x33333333U);
@@ -168,8 +182,13 @@ popcount_loop:
 #endif
 }
 
+/// Compile-time switch for tag dispatch (the kernels are C++14: no if constexpr).
+template <bool B>
+struct Tag {};
+
 inline int imin(int a, int b) { return a < b ? a : b; }
 inline int imax(int a, int b) { return a > b ? a : b; }
 inline int iabs(int a) { return a < 0 ? -a : a; }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm

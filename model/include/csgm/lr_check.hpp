@@ -10,6 +10,7 @@
 #include "csgm/types.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 template <class Cfg>
 struct LrCheckState {
@@ -90,4 +91,5 @@ lr_slot_loop:
   }
 }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm

@@ -7,6 +7,7 @@
 #include "csgm/types.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 /// Median of nine by a 19 compare-exchange network (the hardware does the same network).
 inline int median9(int p[9]) {
@@ -59,9 +60,12 @@ median_row_loop:
       const int yo = y - 1, xo = x - 1;
       const int ya = imax(yo - 1, 0), yb = imin(yo + 1, h - 1);
       const int xa = imax(xo - 1, 0), xb = imin(xo + 1, w - 1);
-      int p[9] = {st.rows[ya % 3][xa], st.rows[ya % 3][xo], st.rows[ya % 3][xb],
-                  st.rows[yo % 3][xa], st.rows[yo % 3][xo], st.rows[yo % 3][xb],
-                  st.rows[yb % 3][xa], st.rows[yb % 3][xo], st.rows[yb % 3][xb]};
+      const uint_t<16>* ra = st.rows[ya % 3];
+      const uint_t<16>* ro = st.rows[yo % 3];
+      const uint_t<16>* rb = st.rows[yb % 3];
+      int p[9] = {static_cast<int>(ra[xa]), static_cast<int>(ra[xo]), static_cast<int>(ra[xb]),
+                  static_cast<int>(ro[xa]), static_cast<int>(ro[xo]), static_cast<int>(ro[xb]),
+                  static_cast<int>(rb[xa]), static_cast<int>(rb[xo]), static_cast<int>(rb[xb])};
       OutBeat o;
       o.disp = fit<16>(median9(p));
       o.sof = xo == 0 && yo == 0;
@@ -71,4 +75,5 @@ median_row_loop:
   }
 }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm

@@ -17,10 +17,11 @@
 #include "csgm/wta.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 /// The model's stages, in pipeline order (names shared with the RTL modules and the docs).
-inline constexpr const char* kStageNames[] = {"census", "cost", "aggregate", "wta", "lr_check", "reorder", "fill", "median"};
-inline constexpr int kNumStages = 8;
+constexpr const char* kStageNames[] = {"census", "cost", "aggregate", "wta", "lr_check", "reorder", "fill", "median"};
+constexpr int kNumStages = 8;
 
 template <class Cfg>
 struct PipelineState {
@@ -88,4 +89,5 @@ void pipeline(stream<PixelBeat>& in, stream<OutBeat>& out, stream<DispTok>& unfi
   lap(7);
 }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm

@@ -7,6 +7,7 @@
 #include "csgm/types.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 template <class Cfg>
 struct ReorderState {
@@ -58,4 +59,5 @@ reorder_slot_loop:
   }
 }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm

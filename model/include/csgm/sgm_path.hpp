@@ -6,6 +6,7 @@
 #include "csgm/hw_types.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 /// Directions: travel vector r = (dx, dy); the predecessor of p is p - r.
 enum class Dir : int {
@@ -18,9 +19,9 @@ enum class Dir : int {
   B = 6,   // ( 0, -1) from (x,   y+1)  backward
   BL = 7,  // (+1, -1) from (x-1, y+1)  backward
 };
-inline constexpr int kDirDx[8] = {+1, +1, 0, -1, -1, -1, 0, +1};
-inline constexpr int kDirDy[8] = {0, +1, +1, +1, 0, -1, -1, -1};
-inline constexpr const char* kDirName[8] = {"LR", "TL", "T", "TR", "RL", "BR", "B", "BL"};
+constexpr int kDirDx[8] = {+1, +1, 0, -1, -1, -1, 0, +1};
+constexpr int kDirDy[8] = {0, +1, +1, +1, 0, -1, -1, -1};
+constexpr const char* kDirName[8] = {"LR", "TL", "T", "TR", "RL", "BR", "B", "BL"};
 inline constexpr bool dir_is_forward(Dir d) { return static_cast<int>(d) < 4; }
 /// Directions used with 4 paths: LR, T, RL, B.
 inline constexpr bool dir_used(Dir d, int num_paths) {
@@ -47,6 +48,8 @@ struct P2Table {
       p2e[k] = fit<16>(v);
     }
   }
+  /// The entry as int (so `cond ? at(k) : 0` has one type under ap_uint too).
+  int at(int k) const { return static_cast<int>(p2e[k]); }
 };
 
 /// One path step: out = L_r(p, .) from prev = L_r(p - r, .), or out = C(p, .) at a path start.
@@ -83,4 +86,5 @@ path_min:
   out.min = mn;
 }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm

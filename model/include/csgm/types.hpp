@@ -6,6 +6,7 @@
 #include "csgm_params.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 /// One input beat: the left and right grey pixel of the same position (AXI4-Stream video beat:
 /// sof = tuser, eol = tlast).
@@ -67,6 +68,7 @@ struct OutBeat {
 };
 
 /// The invalid marker of the disparity word (generated: csgm_params.hpp).
-inline constexpr int kDispInvalid = params::DispInvalidWord;
+constexpr int kDispInvalid = params::DispInvalidWord;
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm

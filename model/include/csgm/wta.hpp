@@ -7,6 +7,7 @@
 #include "csgm/types.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 struct WtaResult {
   int dint;   // integer winner d*
@@ -76,4 +77,5 @@ wta_pixel_loop:
   }
 }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm
