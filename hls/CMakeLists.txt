@@ -46,7 +46,9 @@ if(CSGM_HLS_VENDOR_INCLUDE AND EXISTS "${CSGM_HLS_VENDOR_INCLUDE}/ap_int.h")
   target_include_directories(csgm_hls_vendor SYSTEM INTERFACE ${_hls_vendor_dirs})
   target_compile_definitions(csgm_hls_vendor INTERFACE CSGM_VENDOR_HLS)
   # the pragmas reach g++ / clang++ as #pragma HLS ...: not theirs
-  target_compile_options(csgm_hls_vendor INTERFACE -Wno-unknown-pragmas -Werror=narrowing)
+  # (and g++ sees uninitialised reads inside the vendor's ap_private default constructor)
+  target_compile_options(csgm_hls_vendor INTERFACE -Wno-unknown-pragmas -Werror=narrowing
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_libraries(csgm_hls_vendor INTERFACE csgm_hls_top)
 else()
   message(STATUS "csgm: no ap_int.h ($XILINX_HLS/include, ${_hls_third_party}): HlsCsim.* report SKIPPED, the hls engine uses native types")
@@ -55,11 +57,15 @@ endif()
 # ---- C-simulation testbench against the reference, one executable per configuration ----------
 # CI set (label hls): frames cropped so each run takes seconds; the `full` set: every pair at the
 # configuration's largest frame.  <cfg>:<fit> (fit = WxH crop of the dataset pairs, or "max").
-set(CSGM_HLS_TB_CONFIGS "small:max;t_p4:max;t_sad:max;default:128x96;d128:192x64;p4:128x96;sad5x5:128x96"
+set(_hls_tb_default "small:max;t_p4:max;t_sad:max;default:128x96;d128:192x64;p4:128x96;sad5x5:128x96")
+set(CSGM_HLS_TB_CONFIGS "${_hls_tb_default}"
     CACHE STRING "Configurations (and dataset crop) of the HLS C-simulation testbench in CTest")
-set(CSGM_HLS_TB_FULL_CONFIGS "default;d128;p4;sad5x5" CACHE STRING
+if(CSGM_HLS_TB_CONFIGS STREQUAL "small;default")  # the former default, kept in older build trees
+  set(CSGM_HLS_TB_CONFIGS "${_hls_tb_default}" CACHE STRING "Configurations (and dataset crop) of the HLS C-simulation testbench in CTest" FORCE)
+endif()
+set(CSGM_HLS_CSIM_FULL_CONFIGS "default;d128;p4;sad5x5" CACHE STRING
     "Configurations whose C-simulation testbench also runs at the largest frame (label full)")
-set(CSGM_HLS_TB_CLANG_CONFIGS "small;t_sad" CACHE STRING "Configurations whose testbench is also built with clang++")
+set(CSGM_HLS_CSIM_CLANG_CONFIGS "small;t_sad" CACHE STRING "Configurations whose testbench is also built with clang++")
 get_filename_component(_hls_datasets ${CMAKE_SOURCE_DIR}/../shared/datasets ABSOLUTE)
 find_program(CSGM_CLANGXX NAMES clang++ clang++-14)
 
@@ -110,7 +116,7 @@ foreach(item ${CSGM_HLS_TB_CONFIGS})
       PASS_REGULAR_EXPRESSION "MISMATCH m_axis disparity word \\(stage median\\) at x=[0-9]+ y=[0-9]+: got [0-9]+, expected [0-9]+ \\[pair random [0-9]+x[0-9]+, variant defaults, seed 1\\].*FAILED: csgm_top differs from the reference")
 endforeach()
 
-foreach(cfg ${CSGM_HLS_TB_FULL_CONFIGS})
+foreach(cfg ${CSGM_HLS_CSIM_FULL_CONFIGS})
   if(NOT TARGET csgm_top_tb_${cfg})
     continue()
   endif()
@@ -122,7 +128,7 @@ endforeach()
 # ---- the same testbench built by clang++ (the Vitis HLS front end is clang) -------------------
 # The top and the testbench proper are compiled by clang++ -std=c++14 -Werror=narrowing into
 # objects that the normal compiler links with the reference (both use libstdc++).
-foreach(cfg ${CSGM_HLS_TB_CLANG_CONFIGS})
+foreach(cfg ${CSGM_HLS_CSIM_CLANG_CONFIGS})
   if(NOT CSGM_HLS_VENDOR OR NOT CSGM_CLANGXX)
     add_test(NAME HlsCsimClang.${cfg} COMMAND ${CMAKE_COMMAND} -E echo
              "SKIPPED: needs clang++ (scripts/install_deps.sh installs clang) and ap_int.h")
@@ -139,7 +145,7 @@ foreach(cfg ${CSGM_HLS_TB_CLANG_CONFIGS})
     get_filename_component(_base ${src} NAME_WE)
     set(_o ${CMAKE_CURRENT_BINARY_DIR}/clang_${cfg}_${_base}.o)
     add_custom_command(OUTPUT ${_o}
-      COMMAND ${CSGM_CLANGXX} -std=c++14 -O2 -Wall -Wno-unknown-pragmas -Werror=narrowing -Werror
+      COMMAND ${CSGM_CLANGXX} -std=c++14 -O2 -Wall -Wno-unknown-pragmas -Wno-unused-label -Werror=narrowing -Werror
               -DCSGM_VENDOR_HLS -DCSGM_HLS_CONFIG=${CSGM_CONFIG_CAMEL_${cfg}} -DCSGM_CHECK_WIDTHS
               "-DCSGM_TB_DATASETS_DIR=\"${_hls_datasets}\"" ${_incs} -c ${CMAKE_CURRENT_SOURCE_DIR}/${src} -o ${_o}
       DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src} ${CSGM_GEN_DIR}/csgm_params.hpp
@@ -183,7 +189,7 @@ if(CSGM_HLS_VENDOR)
   # the per-configuration units hold the HLS top under the vendor's types (csgm::vendor::...); the
   # model engine in the same binary uses csgm::native:: (docs/hls.md, "Type modes")
   set_source_files_properties(${_hls_engine_cfg_srcs} PROPERTIES COMPILE_DEFINITIONS CSGM_VENDOR_HLS
-                              COMPILE_OPTIONS "-Wno-unknown-pragmas;-Werror=narrowing")
+                              COMPILE_OPTIONS "-Wno-unknown-pragmas;-Werror=narrowing;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
   target_include_directories(csgm_hls_engine SYSTEM PRIVATE ${_hls_vendor_dirs})
   target_compile_definitions(csgm_hls_engine PUBLIC CSGM_HLS_ENGINE_VENDOR=1)
 else()

@@ -5,7 +5,7 @@ set -euo pipefail
 PKGS=(build-essential cmake python3 git pkg-config
       libopencv-dev opencv-doc libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
       libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev
-      verilator yosys iverilog tcl8.6 "$@")
+      verilator yosys iverilog tcl8.6 clang "$@")
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

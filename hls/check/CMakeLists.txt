@@ -27,3 +27,30 @@ foreach(t CheckerFiresOnBadSamples CheckerPassesTrickySample CompilerFiresOnBadS
                    -I ${CMAKE_CURRENT_SOURCE_DIR} -I ${CMAKE_SOURCE_DIR}/model/include -I ${CSGM_GEN_DIR} ${t})
   set_tests_properties(HlsKernelStyle.SelfTest.${t} PROPERTIES LABELS hls TIMEOUT 120)
 endforeach()
+
+# The pragma text reaches the tool unexpanded (pragma_text.py): under the vendor headers, with g++
+# and with clang++ (label hls).
+foreach(_pt_cxx ${CMAKE_CXX_COMPILER} ${CSGM_CLANGXX})
+  if(_pt_cxx STREQUAL CMAKE_CXX_COMPILER)
+    set(_pt_name HlsPragmaText.NoMacroExpansion)
+  else()
+    set(_pt_name HlsPragmaText.NoMacroExpansionClang)
+  endif()
+  if(NOT CSGM_HLS_VENDOR)
+    add_test(NAME ${_pt_name} COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: no ap_int.h (set XILINX_HLS or provide ../shared/third_party/hls_ap_types/include)")
+    set_tests_properties(${_pt_name} PROPERTIES LABELS hls SKIP_REGULAR_EXPRESSION "SKIPPED")
+    continue()
+  endif()
+  set(_pt_incs -I ${CMAKE_SOURCE_DIR}/model/include -I ${CSGM_GEN_DIR} -I ${CMAKE_SOURCE_DIR}/hls/top)
+  foreach(d ${_hls_vendor_dirs})
+    list(APPEND _pt_incs -I ${d})
+  endforeach()
+  add_test(NAME ${_pt_name}
+           COMMAND ${CSGM_KERNEL_STYLE_PY} ${CMAKE_CURRENT_SOURCE_DIR}/pragma_text.py --cxx ${_pt_cxx} ${_pt_incs}
+                   -D CSGM_HLS_CONFIG=Small ${CMAKE_SOURCE_DIR}/hls/top/csgm_top.cpp)
+  set_tests_properties(${_pt_name} PROPERTIES LABELS hls TIMEOUT 120)
+endforeach()
+if(NOT CSGM_CLANGXX)
+  add_test(NAME HlsPragmaText.NoMacroExpansionClang COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: no clang++ (scripts/install_deps.sh installs clang)")
+  set_tests_properties(HlsPragmaText.NoMacroExpansionClang PROPERTIES LABELS hls SKIP_REGULAR_EXPRESSION "SKIPPED")
+endif()

@@ -10,6 +10,10 @@ out inside kernels:
   stl-container    std:: containers and strings (vector, map, deque, list, string, ...), std::function,
                    their #includes and `using namespace std`
   floating-point   float, double, floating literals, <cmath>
+  pragma-variable  a pragma (CSGM_PRAGMA(HLS ... variable = X / port = X) or CSGM_BIND_*(X)) names a
+                   variable that the enclosing function does not have: X = a or a.b.c, where a must be
+                   a parameter or a local of the function and every .b a member of the struct before
+                   it (structs from every scanned file and model/include/csgm/types.hpp)
 Comments, string and character literals are ignored.  Mutual recursion (f -> g -> f) is not found
 here; g++ -Winfinite-recursion and the HLS tool itself catch the common cases.
 
@@ -147,7 +151,116 @@ def function_definitions(code):
     return defs
 
 
-def scan(path, text):
+MEMBER_DECL = re.compile(r"^\s*(?:static\s+|constexpr\s+|const\s+|mutable\s+)*"
+                         r"((?:[A-Za-z_][\w]*\s*::\s*)*[A-Za-z_]\w*)\s*(<[^;{}]*>)?\s*[&*]*\s*"
+                         r"([A-Za-z_]\w*)\s*(\[|=|;|,|\{|$)")
+
+
+def struct_members(code):
+    """{struct name: {member: type name}} of every struct / class with a body in `code` (comments
+    and literals already blanked)."""
+    out = {}
+    for m in re.finditer(r"\b(?:struct|class)\s+([A-Za-z_]\w*)\s*(?:final\s*)?(?::[^{;]*)?\{", code):
+        open_pos = m.end() - 1
+        close = matching_brace(code, open_pos)
+        body = code[open_pos + 1:close]
+        # statements at depth 0 of the body (nested braces: member functions, nested types)
+        flat, depth = [], 0
+        for ch in body:
+            if ch == "{":
+                depth += 1
+                if depth == 1:
+                    flat.append(";")
+                continue
+            if ch == "}":
+                depth -= 1
+                continue
+            if depth == 0:
+                flat.append(ch)
+        members = out.setdefault(m.group(1), {})
+        for stmt in "".join(flat).split(";"):
+            stmt = re.sub(r"\b(public|private|protected)\s*:", " ", stmt).strip()
+            if not stmt or "(" in stmt.split("=")[0] or re.match(r"(using|typedef|friend|template|enum)\b", stmt):
+                continue
+            d = MEMBER_DECL.match(stmt)
+            if not d:
+                continue
+            tname = d.group(1).split("::")[-1].strip()
+            members[d.group(3)] = tname
+            # further declarators of the same statement: int a = 0, b = 0
+            rest = stmt[d.end(3):]
+            for extra in re.finditer(r",\s*[&*]*\s*([A-Za-z_]\w*)\s*(?=\[|=|,|$)", re.sub(r"\([^()]*\)|\{[^{}]*\}", "", rest)):
+                members[extra.group(1)] = tname
+    return out
+
+
+PRAGMA_CALL = re.compile(r"\b(CSGM_PRAGMA|CSGM_BIND_[A-Z_]+)\s*\(")
+
+
+def balanced(code, open_pos):
+    """Index of the ')' that closes the '(' at open_pos."""
+    depth = 0
+    for k in range(open_pos, len(code)):
+        if code[k] == "(":
+            depth += 1
+        elif code[k] == ")":
+            depth -= 1
+            if depth == 0:
+                return k
+    return len(code) - 1
+
+
+TEMPLATE_ARGS = r"<(?:[^;{}()<>]|<(?:[^;{}()<>]|<[^;{}()<>]*>)*>)*>"  # up to two nested levels
+
+
+def declared_type(name, text):
+    """Type name of the declaration of `name` in a parameter list or a function body, or None."""
+    rx = re.compile(r"((?:[A-Za-z_]\w*\s*::\s*)*[A-Za-z_]\w*)\s*(" + TEMPLATE_ARGS + r")?\s*[&*]*\s*\b" + re.escape(name) +
+                    r"\s*(?=[;,)(\[={])")
+    for m in rx.finditer(text):
+        t = m.group(1).split("::")[-1].strip()
+        if t in ("return", "else", "case", "goto", "delete", "new", "throw", "variable", "port"):
+            continue
+        return t
+    return None
+
+
+def pragma_findings(code, structs, add):
+    """The pragma-variable rule over the function definitions of `code`."""
+    for name, start, end in function_definitions(code):
+        # the parameter list: from the '(' after the name back to the body
+        head_start = code.rfind(name, 0, start)
+        params = code[head_start:start]
+        body = code[start + 1:end]
+        for m in PRAGMA_CALL.finditer(body):
+            close = balanced(body, m.end() - 1)
+            arg = body[m.end():close]
+            if m.group(1) == "CSGM_PRAGMA":
+                refs = re.findall(r"\b(?:variable|port)\s*=\s*([A-Za-z_][\w.]*)", arg)
+            else:
+                refs = [arg.strip()]
+            for ref in refs:
+                if ref == "return":
+                    continue
+                parts = ref.split(".")
+                t = declared_type(parts[0], params) or declared_type(parts[0], body[:m.start()])
+                pos = start + 1 + m.start()
+                if t is None:
+                    add("pragma-variable", pos, f"pragma names '{ref}', but '{parts[0]}' is neither a parameter nor a "
+                        f"local of '{name}'")
+                    continue
+                for member in parts[1:]:
+                    if t not in structs:
+                        add("pragma-variable", pos, f"pragma names '{ref}': the type '{t}' of the part before "
+                            f"'.{member}' is not a struct the checker knows")
+                        break
+                    if member not in structs[t]:
+                        add("pragma-variable", pos, f"pragma names '{ref}', but {t} has no member '{member}'")
+                        break
+                    t = structs[t][member]
+
+
+def scan(path, text, structs=None):
     findings = []
     code = strip(text)
     lines = text.splitlines()
@@ -179,6 +292,10 @@ def scan(path, text):
             if pre.endswith("->") and not c.group(1):
                 continue
             add("recursion", start + 1 + c.start(), f"function '{name}' calls itself")
+    known = dict(structs or {})
+    for k, v in struct_members(tokens).items():
+        known.setdefault(k, {}).update(v)
+    pragma_findings(tokens, known, add)
     findings.sort(key=lambda f: (f.split(":")[0], int(f.split(":")[1])))
     return findings
 
@@ -197,6 +314,16 @@ def main(argv):
     ap.add_argument("files", nargs="*")
     a = ap.parse_args(argv)
     files = a.files or default_files(a.root)
+    # structs of every file scanned (and the tokens of types.hpp), for the pragma-variable rule
+    structs = {}
+    extra = [] if a.files else [os.path.join(a.root, "model", "include", "csgm", "types.hpp")]
+    for f in files + extra:
+        try:
+            with open(f, encoding="utf-8") as fh:
+                for k, v in struct_members(strip(fh.read())).items():
+                    structs.setdefault(k, {}).update(v)
+        except OSError:
+            pass
     found = []
     for f in files:
         try:
@@ -205,7 +332,7 @@ def main(argv):
         except OSError as e:
             print(f"kernel_style: cannot read {f}: {e}", file=sys.stderr)
             return 2
-        found += scan(os.path.relpath(f, a.root) if not a.files else f, text)
+        found += scan(os.path.relpath(f, a.root) if not a.files else f, text, structs)
     for line in found:
         print(line)
     print(f"kernel_style: {len(files)} files, {len(found)} findings", file=sys.stderr)
