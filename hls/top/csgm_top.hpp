@@ -193,8 +193,6 @@ void aggregate_proc(stream<CostTok<Cfg>>& in, stream<AggTok<Cfg>>& out, const Ru
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.bwd_row complete dim = 2)
   CSGM_BIND_LINE(st.fwd_row)
   CSGM_BIND_LINE(st.bwd_row)
-  CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.fwd_grey complete dim = 1)
-  CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.bwd_grey complete dim = 1)
   // LR / RL recurrences and the P2 table (read by every path unit in the same slot): registers
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.fwd_h complete dim = 0)
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.bwd_h complete dim = 0)

@@ -35,10 +35,9 @@ struct AggregateState {
   uint_t<16> sb_fwd[Entries][D];
   uint_t<8> sb_grey[Entries];
   // previous / current row of the vertical and diagonal paths (index: row parity)
+  // (each entry also holds the grey value of its pixel, PathVec::grey)
   PathVec<Cfg> fwd_row[3][2][W];  // TL, T, TR
   PathVec<Cfg> bwd_row[3][2][W];  // BR, B, BL
-  uint_t<8> fwd_grey[2][W];       // grey of the previous / current forward row
-  uint_t<8> bwd_grey[2][W];       // grey of the previous / current backward row
   PathVec<Cfg> fwd_h[2];          // LR, ping-pong between pixels
   PathVec<Cfg> bwd_h[2];          // RL, ping-pong between pixels
   int fwd_hi = 0, bwd_hi = 0;
@@ -72,17 +71,23 @@ inline void fwd_pixel(const CostTok<Cfg>& t, int x, int y, int a, const Runtime&
   if (P8) {
     // TL from (x-1, y-1)
     const bool vtl = y >= 1 && x >= 1;
-    const int p2tl = vtl ? st.p2.at(iabs(g - st.fwd_grey[prv][x - 1])) : 0;
-    sgm_path<Cfg>(t.c, st.fwd_row[0][prv][vtl ? x - 1 : x], vtl, p1, p2tl, nd, st.fwd_row[0][cur][x]);
+    const PathVec<Cfg>& qtl = st.fwd_row[0][prv][vtl ? x - 1 : x];
+    const int p2tl = vtl ? st.p2.at(iabs(g - static_cast<int>(qtl.grey))) : 0;
+    sgm_path<Cfg>(t.c, qtl, vtl, p1, p2tl, nd, st.fwd_row[0][cur][x]);
+    st.fwd_row[0][cur][x].grey = t.grey;
     // TR from (x+1, y-1)
     const bool vtr = y >= 1 && x <= w - 2;
-    const int p2tr = vtr ? st.p2.at(iabs(g - st.fwd_grey[prv][x + 1])) : 0;
-    sgm_path<Cfg>(t.c, st.fwd_row[2][prv][vtr ? x + 1 : x], vtr, p1, p2tr, nd, st.fwd_row[2][cur][x]);
+    const PathVec<Cfg>& qtr = st.fwd_row[2][prv][vtr ? x + 1 : x];
+    const int p2tr = vtr ? st.p2.at(iabs(g - static_cast<int>(qtr.grey))) : 0;
+    sgm_path<Cfg>(t.c, qtr, vtr, p1, p2tr, nd, st.fwd_row[2][cur][x]);
+    st.fwd_row[2][cur][x].grey = t.grey;
   }
   // T from (x, y-1)
   const bool vt = y >= 1;
-  const int p2t = vt ? st.p2.at(iabs(g - st.fwd_grey[prv][x])) : 0;
-  sgm_path<Cfg>(t.c, st.fwd_row[1][prv][x], vt, p1, p2t, nd, st.fwd_row[1][cur][x]);
+  const PathVec<Cfg>& qt = st.fwd_row[1][prv][x];
+  const int p2t = vt ? st.p2.at(iabs(g - static_cast<int>(qt.grey))) : 0;
+  sgm_path<Cfg>(t.c, qt, vt, p1, p2t, nd, st.fwd_row[1][cur][x]);
+  st.fwd_row[1][cur][x].grey = t.grey;
   // forward sum into the stripe buffer
   uint_t<16>* f = st.sb_fwd[a];
   const int16_t* lr = llr.l + 1;
@@ -91,15 +96,23 @@ inline void fwd_pixel(const CostTok<Cfg>& t, int x, int y, int a, const Runtime&
     const int16_t* tl = st.fwd_row[0][cur][x].l + 1;
     const int16_t* tr = st.fwd_row[2][cur][x].l + 1;
   fsum8_lanes:
-    for (int d = 0; d < nd; ++d) f[d] = fit<Cfg::FwdCostW>(lr[d] + tt[d] + tl[d] + tr[d]);
+    for (int d = 0; d < Cfg::MaxDisp; ++d) {
+      CSGM_PRAGMA(HLS UNROLL)
+      f[d] = fit<Cfg::FwdCostW>(d < nd ? lr[d] + tt[d] + tl[d] + tr[d] : 0);
+    }
   } else {
   fsum2_lanes:
-    for (int d = 0; d < nd; ++d) f[d] = fit<Cfg::FwdCostW>(lr[d] + tt[d]);
+    for (int d = 0; d < Cfg::MaxDisp; ++d) {
+      CSGM_PRAGMA(HLS UNROLL)
+      f[d] = fit<Cfg::FwdCostW>(d < nd ? lr[d] + tt[d] : 0);
+    }
   }
 copy_cost_lanes:
-  for (int d = 0; d < nd; ++d) st.sb_cost[a][d] = t.c[d];
+  for (int d = 0; d < Cfg::MaxDisp; ++d) {
+    CSGM_PRAGMA(HLS UNROLL)
+    st.sb_cost[a][d] = t.c[d];
+  }
   st.sb_grey[a] = t.grey;
-  st.fwd_grey[cur][x] = t.grey;
   st.fwd_gleft = g;
 }
 
@@ -125,17 +138,22 @@ inline void bwd_pixel(int x, int y, int e, int a, bool emit, stream<AggTok<Cfg>>
   if (P8) {
     // BR from (x+1, y+1)
     const bool vbr = below && x <= w - 2;
-    const int p2br = vbr ? st.p2.at(iabs(g - st.bwd_grey[prv][x + 1])) : 0;
-    sgm_path<Cfg>(c, st.bwd_row[0][prv][vbr ? x + 1 : x], vbr, p1, p2br, nd, st.bwd_row[0][cur][x]);
+    const PathVec<Cfg>& qbr = st.bwd_row[0][prv][vbr ? x + 1 : x];
+    const int p2br = vbr ? st.p2.at(iabs(g - static_cast<int>(qbr.grey))) : 0;
+    sgm_path<Cfg>(c, qbr, vbr, p1, p2br, nd, st.bwd_row[0][cur][x]);
+    st.bwd_row[0][cur][x].grey = fit<8>(g);
     // BL from (x-1, y+1)
     const bool vbl = below && x >= 1;
-    const int p2bl = vbl ? st.p2.at(iabs(g - st.bwd_grey[prv][x - 1])) : 0;
-    sgm_path<Cfg>(c, st.bwd_row[2][prv][vbl ? x - 1 : x], vbl, p1, p2bl, nd, st.bwd_row[2][cur][x]);
+    const PathVec<Cfg>& qbl = st.bwd_row[2][prv][vbl ? x - 1 : x];
+    const int p2bl = vbl ? st.p2.at(iabs(g - static_cast<int>(qbl.grey))) : 0;
+    sgm_path<Cfg>(c, qbl, vbl, p1, p2bl, nd, st.bwd_row[2][cur][x]);
+    st.bwd_row[2][cur][x].grey = fit<8>(g);
   }
   // B from (x, y+1)
-  const int p2b = below ? st.p2.at(iabs(g - st.bwd_grey[prv][x])) : 0;
-  sgm_path<Cfg>(c, st.bwd_row[1][prv][x], below, p1, p2b, nd, st.bwd_row[1][cur][x]);
-  st.bwd_grey[cur][x] = fit<8>(g);
+  const PathVec<Cfg>& qb = st.bwd_row[1][prv][x];
+  const int p2b = below ? st.p2.at(iabs(g - static_cast<int>(qb.grey))) : 0;
+  sgm_path<Cfg>(c, qb, below, p1, p2b, nd, st.bwd_row[1][cur][x]);
+  st.bwd_row[1][cur][x].grey = fit<8>(g);
   st.bwd_gright = g;
   if (!emit) return;
   AggTok<Cfg> o;
@@ -146,12 +164,17 @@ inline void bwd_pixel(int x, int y, int e, int a, bool emit, stream<AggTok<Cfg>>
     const int16_t* br = st.bwd_row[0][cur][x].l + 1;
     const int16_t* bl = st.bwd_row[2][cur][x].l + 1;
   sum8_lanes:
-    for (int d = 0; d < nd; ++d) o.s[d] = fit<Cfg::AggCostW>(f[d] + rl[d] + b[d] + br[d] + bl[d]);
+    for (int d = 0; d < Cfg::MaxDisp; ++d) {
+      CSGM_PRAGMA(HLS UNROLL)
+      o.s[d] = fit<Cfg::AggCostW>(d < nd ? static_cast<int>(f[d]) + rl[d] + b[d] + br[d] + bl[d] : 0);
+    }
   } else {
   sum4_lanes:
-    for (int d = 0; d < nd; ++d) o.s[d] = fit<Cfg::AggCostW>(f[d] + rl[d] + b[d]);
+    for (int d = 0; d < Cfg::MaxDisp; ++d) {
+      CSGM_PRAGMA(HLS UNROLL)
+      o.s[d] = fit<Cfg::AggCostW>(d < nd ? static_cast<int>(f[d]) + rl[d] + b[d] : 0);
+    }
   }
-  for (int d = nd; d < Cfg::MaxDisp; ++d) o.s[d] = 0;
   o.x = fit<16>(x);
   o.y = fit<16>(y);
   out.write(o);
@@ -193,49 +216,67 @@ void aggregate_interleaved(stream<CostTok<Cfg>>& in, stream<AggTok<Cfg>>& out, c
   const int w = rt.width, h = rt.height;
   const long n_in = static_cast<long>(w) * h;
   const int num_stripes = (h + S - 1) / S;
-  // forward position
-  int xf = 0, yf = 0;
-  // backward pass in progress: stripe kb (or -1), its pixel counter and size
-  int kb = -1;
-  long ib = 0, nb = 0;
+  const long full = static_cast<long>(S) * w;
+  // forward position: pixel (xf, yf), stripe kf, index fi inside the stripe (raster order)
+  int xf = 0, yf = 0, rf = 0, kf = 0;
+  long fi = 0;
+  // backward pass in progress: stripe kb (or -1), its pixel (xb, yb) and descending raster index bi
+  int kb = -1, xb = 0, yb = 0;
+  long bi = 0;
   int ready = 0;  // stripes whose input is complete (their backward pass may start)
   int done = 0;   // stripes whose backward pass is complete
   // at most one frame of input plus the last stripe's drain, plus waiting for a short last stripe
   const long max_slots = n_in + 2L * S * w;
+  // (counters instead of / and %: every index below advances by one per slot)
 agg_slot_loop:
   for (long t = 0; t < max_slots && done < num_stripes; ++t) {
     CSGM_PRAGMA(HLS LOOP_TRIPCOUNT min = 64 max = Cfg::MaxWidth * (Cfg::MaxHeight + 2 * Cfg::StripeRows))
     CSGM_PRAGMA(HLS PIPELINE II = 1)
+    // the backward read and the forward write of a slot hit one address (read first); the path
+    // line buffers are read in the other row parity than written
     CSGM_PRAGMA(HLS DEPENDENCE variable = st.sb_cost inter false)
     CSGM_PRAGMA(HLS DEPENDENCE variable = st.sb_fwd inter false)
+    CSGM_PRAGMA(HLS DEPENDENCE variable = st.sb_grey inter false)
+    CSGM_PRAGMA(HLS DEPENDENCE variable = st.fwd_row inter false)
+    CSGM_PRAGMA(HLS DEPENDENCE variable = st.bwd_row inter false)
     // start the next backward pass once its stripe is complete and the unit is free
     if (kb < 0 && done < ready) {
       kb = done;
-      ib = 0;
-      nb = static_cast<long>(imin(S, h - kb * S)) * w;
+      const int rows = imin(S, h - kb * S);
+      bi = static_cast<long>(rows) * w - 1;
+      xb = w - 1;
+      yb = kb * S + rows - 1;
     }
     // backward pixel first: it reads the entry the forward write of this slot overwrites
     if (kb >= 0) {
-      const long i = nb - 1 - ib;  // raster index inside the stripe, descending
-      const int yb = kb * S + static_cast<int>(i / w), xb = static_cast<int>(i % w);
-      const long full = static_cast<long>(S) * w;
-      const int a = static_cast<int>((kb & 1) ? full - 1 - i : i);
+      const int a = static_cast<int>((kb & 1) ? full - 1 - bi : bi);
       bwd_pixel<Cfg>(xb, yb, stripe_end<Cfg>(kb, h), a, true, out, rt, st);
-      if (++ib == nb) {
+      if (bi == 0) {
         kb = -1;
         ++done;
+      } else {
+        --bi;
+        if (xb == 0) {
+          xb = w - 1;
+          --yb;
+        } else {
+          --xb;
+        }
       }
     }
-    if (static_cast<long>(yf) * w + xf < n_in) {
-      const int kf = yf / S;
-      const long i = static_cast<long>(yf - kf * S) * w + xf;
-      const long full = static_cast<long>(S) * w;
-      const int a = static_cast<int>((kf & 1) ? full - 1 - i : i);
+    if (yf < h) {
+      const int a = static_cast<int>((kf & 1) ? full - 1 - fi : fi);
       fwd_pixel<Cfg>(in.read(), xf, yf, a, rt, st);
+      ++fi;
       if (++xf == w) {
         xf = 0;
         ++yf;
-        if (yf % S == 0 || yf == h) ++ready;
+        if (++rf == S || yf == h) {
+          rf = 0;
+          ++kf;
+          fi = 0;
+          ++ready;
+        }
       }
     }
   }

@@ -21,19 +21,21 @@ template <class Cfg>
 inline void cost_pixel(const CensusTok& t, bool row_start, int nd, CostState<Cfg>& st, CostTok<Cfg>& o) {
   using Word = typename CostState<Cfg>::Word;
   const Word cr = static_cast<Word>(t.cr), cl = static_cast<Word>(t.cl);
+  // shift register: slot d takes slot d-1, slot 0 the new word; at a row start every slot takes it
+  // (the left-border clamp)
 cost_shift:
-  if (row_start) {
-    for (int d = 0; d < Cfg::MaxDisp; ++d) st.right_sr[d] = cr;  // left-border clamp
-  } else {
-    for (int d = Cfg::MaxDisp - 1; d >= 1; --d) st.right_sr[d] = st.right_sr[d - 1];
-    st.right_sr[0] = cr;
-  }
-cost_lanes:
-  for (int d = 0; d < nd; ++d) {
+  for (int d = Cfg::MaxDisp - 1; d >= 1; --d) {
     CSGM_PRAGMA(HLS UNROLL)
-    o.c[d] = static_cast<uint_t<8>>(popcount<Cfg::CensusBits>(cl ^ st.right_sr[d]));
+    st.right_sr[d] = row_start ? cr : st.right_sr[d - 1];
   }
-  for (int d = nd; d < Cfg::MaxDisp; ++d) o.c[d] = 0;
+  st.right_sr[0] = cr;
+  // every lane (constant bounds), lanes d >= nd masked to 0
+cost_lanes:
+  for (int d = 0; d < Cfg::MaxDisp; ++d) {
+    CSGM_PRAGMA(HLS UNROLL)
+    const int c = popcount<Cfg::CensusBits>(cl ^ st.right_sr[d]);
+    o.c[d] = static_cast<uint_t<8>>(d < nd ? c : 0);
+  }
   o.grey = t.grey;
 }
 

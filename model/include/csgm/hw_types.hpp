@@ -182,6 +182,53 @@ popcount_loop:
 #endif
 }
 
+/// Minimum of the N values v[0..N-1] as a balanced tree of log2(N) compare levels (constant
+/// bounds, fully unrolled: an HLS tool builds the tree, not a chain of N compares).
+template <int N, class T>
+inline T tree_min(const T* v) {
+  T t[N];
+tree_min_load:
+  for (int i = 0; i < N; ++i) {
+    CSGM_PRAGMA(HLS UNROLL)
+    t[i] = v[i];
+  }
+tree_min_levels:
+  for (int s = 1; s < N; s *= 2) {
+    CSGM_PRAGMA(HLS UNROLL)
+  tree_min_pairs:
+    for (int i = 0; i + s < N; i += 2 * s) {
+      CSGM_PRAGMA(HLS UNROLL)
+      t[i] = t[i + s] < t[i] ? t[i + s] : t[i];
+    }
+  }
+  return t[0];
+}
+
+/// Minimum of v[0..N-1] and its lowest index (a tie keeps the left, lower index), as a tree.
+template <int N>
+inline void tree_argmin(const int* v, int& best, int& index) {
+  int t[N], k[N];
+tree_argmin_load:
+  for (int i = 0; i < N; ++i) {
+    CSGM_PRAGMA(HLS UNROLL)
+    t[i] = v[i];
+    k[i] = i;
+  }
+tree_argmin_levels:
+  for (int s = 1; s < N; s *= 2) {
+    CSGM_PRAGMA(HLS UNROLL)
+  tree_argmin_pairs:
+    for (int i = 0; i + s < N; i += 2 * s) {
+      CSGM_PRAGMA(HLS UNROLL)
+      const bool right = t[i + s] < t[i];
+      t[i] = right ? t[i + s] : t[i];
+      k[i] = right ? k[i + s] : k[i];
+    }
+  }
+  best = t[0];
+  index = k[0];
+}
+
 /// Compile-time switch for tag dispatch (the kernels are C++14: no if constexpr).
 template <bool B>
 struct Tag {};

@@ -35,6 +35,11 @@ lr_slot_loop:
   for (long t = 0; t < static_cast<long>(h + 1) * w; ++t) {
     CSGM_PRAGMA(HLS LOOP_TRIPCOUNT min = 64 max = (Cfg::MaxHeight + 1) * Cfg::MaxWidth)
     CSGM_PRAGMA(HLS PIPELINE II = 1)
+    // the row being read in and the row being emitted sit in different banks
+    CSGM_PRAGMA(HLS DEPENDENCE variable = st.word inter false)
+    CSGM_PRAGMA(HLS DEPENDENCE variable = st.dint inter false)
+    CSGM_PRAGMA(HLS DEPENDENCE variable = st.conf inter false)
+    CSGM_PRAGMA(HLS DEPENDENCE variable = st.rdisp inter false)
     if (row >= 1) {
       const int b = (row - 1) & 1;
       const int x = w - 1 - i;
@@ -69,20 +74,22 @@ lr_slot_loop:
       // slot j is xr = x - j; d = j arrives in decreasing order for a fixed xr, so "<=" keeps the
       // lowest d on a tie
     lr_right_lanes:
-      for (int j = 0; j < nd; ++j) {
+      for (int j = 0; j < Cfg::MaxDisp; ++j) {
+        CSGM_PRAGMA(HLS UNROLL)
         const uint_t<16> v = tk.s[j];
-        const bool take = v <= st.wbest[j];
+        const bool take = j < nd && v <= st.wbest[j];
         st.wbest[j] = take ? v : st.wbest[j];
         st.wdisp[j] = take ? static_cast<uint_t<16>>(j) : st.wdisp[j];
       }
       st.rdisp[b][x] = st.wdisp[0];  // xr = x is final
+      // shift by one slot (constant bounds); slots from nd - 1 on restart empty
     lr_shift:
-      for (int j = 0; j + 1 < nd; ++j) {
-        st.wbest[j] = st.wbest[j + 1];
-        st.wdisp[j] = st.wdisp[j + 1];
+      for (int j = 0; j < Cfg::MaxDisp; ++j) {
+        CSGM_PRAGMA(HLS UNROLL)
+        const bool keep = j + 1 < nd;
+        st.wbest[j] = keep ? st.wbest[j + 1 < Cfg::MaxDisp ? j + 1 : j] : static_cast<uint_t<16>>(0xFFFF);
+        st.wdisp[j] = keep ? st.wdisp[j + 1 < Cfg::MaxDisp ? j + 1 : j] : static_cast<uint_t<16>>(0);
       }
-      st.wbest[nd - 1] = 0xFFFF;
-      st.wdisp[nd - 1] = 0;
     }
     if (++i == w) {
       i = 0;

@@ -36,6 +36,10 @@ struct PathVec {
   static_assert(((1 << Cfg::PathCostW) - 1) + Cfg::P2Max < Sentinel, "sentinel above m + P2");
   int16_t l[Cfg::MaxDisp + 2];
   int16_t min;
+  // grey value of the pixel this vector belongs to: the aggregate stage stores it with the vector
+  // in the path line buffers, so the successor's adaptive P2 comes from the same memory read as
+  // the vector (one read per line-buffer memory per pixel); sgm_path() leaves it alone
+  uint_t<8> grey;
 };
 
 /// P2 of a step from q to p: p2_adaptive ? max(P1, P2 / max(1, |I(p) - I(q)|)) : P2.
@@ -53,37 +57,41 @@ struct P2Table {
 };
 
 /// One path step: out = L_r(p, .) from prev = L_r(p - r, .), or out = C(p, .) at a path start.
-/// Returns nothing; out.min is min_d out.l[d].
+/// out.min is min_d out.l[d].  All MaxDisp lanes are computed (constant bounds, one lane per
+/// disparity unit); lanes d >= nd are masked to the sentinel, so they never win a neighbour's
+/// min and never the minimum (a tree of log2(MaxDisp) levels: the LR / RL recurrence carries
+/// out.min into the next pixel).
 template <class Cfg>
 inline void sgm_path(const uint_t<8>* cost, const PathVec<Cfg>& prev, bool valid, int p1, int p2e, int nd,
                      PathVec<Cfg>& out) {
-  int16_t* o = out.l + 1;
-  o[-1] = PathVec<Cfg>::Sentinel;
-  o[nd] = PathVec<Cfg>::Sentinel;
-  if (!valid) {
-  path_start_lanes:
-    for (int d = 0; d < nd; ++d) o[d] = static_cast<int16_t>(cost[d]);
-  } else {
-    // 16-bit lane arithmetic (every value is below 2^14, docs/fixed_point.md s4), so a vectorising
-    // compiler keeps 16-bit lanes
-    const int16_t* q = prev.l + 1;
-    const int16_t m = prev.min;
-    const int16_t pen1 = static_cast<int16_t>(p1);
-    const int16_t jump = static_cast<int16_t>(prev.min + p2e);
-  path_lanes:
-    for (int d = 0; d < nd; ++d) {
-      CSGM_PRAGMA(HLS UNROLL)
-      const int16_t lo = q[d - 1] < q[d + 1] ? q[d - 1] : q[d + 1];
-      const int16_t nb = static_cast<int16_t>(lo + pen1);
-      int16_t v = q[d] < nb ? q[d] : nb;
-      v = v < jump ? v : jump;
-      o[d] = static_cast<int16_t>(static_cast<int16_t>(cost[d]) + static_cast<int16_t>(v - m));
-    }
+  constexpr int D = Cfg::MaxDisp;
+  const int16_t sentinel = PathVec<Cfg>::Sentinel;
+  // 16-bit lane arithmetic (every value is below 2^14, docs/fixed_point.md s4), so a vectorising
+  // compiler keeps 16-bit lanes
+  const int16_t* q = prev.l + 1;
+  const int16_t m = prev.min;
+  const int16_t pen1 = static_cast<int16_t>(p1);
+  const int16_t jump = static_cast<int16_t>(prev.min + p2e);
+  int16_t v[D];
+path_lanes:
+  for (int d = 0; d < D; ++d) {
+    CSGM_PRAGMA(HLS UNROLL)
+    const int16_t c = static_cast<int16_t>(cost[d]);
+    const int16_t lo = q[d - 1] < q[d + 1] ? q[d - 1] : q[d + 1];
+    const int16_t nb = static_cast<int16_t>(lo + pen1);
+    int16_t u = q[d] < nb ? q[d] : nb;
+    u = u < jump ? u : jump;
+    const int16_t step = static_cast<int16_t>(c + static_cast<int16_t>(u - m));
+    v[d] = d >= nd ? sentinel : (valid ? step : c);
   }
-  int16_t mn = PathVec<Cfg>::Sentinel;
-path_min:
-  for (int d = 0; d < nd; ++d) mn = o[d] < mn ? o[d] : mn;
-  out.min = mn;
+  out.l[0] = sentinel;
+  out.l[D + 1] = sentinel;
+path_store:
+  for (int d = 0; d < D; ++d) {
+    CSGM_PRAGMA(HLS UNROLL)
+    out.l[d + 1] = v[d];
+  }
+  out.min = tree_min<D>(v);
 }
 
 }  // namespace CSGM_TYPE_NS

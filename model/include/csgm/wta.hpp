@@ -26,21 +26,28 @@ inline int subpixel_delta(int a, int c, int b) {
 
 template <class Cfg>
 inline WtaResult wta_pixel(const uint_t<16>* s, const Runtime& rt) {
+  constexpr int D = Cfg::MaxDisp;
+  constexpr int kNone = 0x10000;  // above every S (AggCostW <= 16)
   const int nd = rt.num_disp;
-  // minimum, then its first (lowest) disparity: "equal cost: lowest disparity wins"
-  int best = 0xFFFF;
-wta_min:
-  for (int d = 0; d < nd; ++d) best = imin(best, s[d]);
-  int bd = 0;
-wta_argmin:
-  while (s[bd] != best) ++bd;
-  // second best away from the winner's neighbours: |d - d*| >= 2
-  int s2 = 0x10000;
-wta_second_lo:
-  for (int d = 0; d < bd - 1; ++d) s2 = imin(s2, s[d]);
-wta_second_hi:
-  for (int d = bd + 2; d < nd; ++d) s2 = imin(s2, s[d]);
-  if (s2 == 0x10000) s2 = -1;  // empty set
+  // minimum and its first (lowest) disparity in one tree over all MaxDisp lanes, lanes d >= nd
+  // masked: "equal cost: lowest disparity wins"
+  int v[D];
+wta_mask:
+  for (int d = 0; d < D; ++d) {
+    CSGM_PRAGMA(HLS UNROLL)
+    v[d] = d < nd ? static_cast<int>(s[d]) : kNone;
+  }
+  int best = 0, bd = 0;
+  tree_argmin<D>(v, best, bd);
+  // second best away from the winner's neighbours: |d - d*| >= 2 (a second tree)
+  int u[D];
+wta_second_mask:
+  for (int d = 0; d < D; ++d) {
+    CSGM_PRAGMA(HLS UNROLL)
+    u[d] = (d < bd - 1 || d > bd + 1) ? v[d] : kNone;
+  }
+  int s2 = tree_min<D>(u);
+  if (s2 == kNone) s2 = -1;  // empty set
   WtaResult r;
   r.dint = bd;
   r.conf = s2 < 0 ? 255 : (s2 == 0 ? 0 : (255 * (s2 - best)) / s2);
@@ -50,7 +57,8 @@ wta_second_hi:
     return r;
   }
   int delta = 0;
-  if (rt.subpixel && bd >= 1 && bd <= nd - 2) delta = subpixel_delta(s[bd - 1], best, s[bd + 1]);
+  const int left = s[bd >= 1 ? bd - 1 : 0], right = s[bd + 1 < D ? bd + 1 : D - 1];
+  if (rt.subpixel && bd >= 1 && bd <= nd - 2) delta = subpixel_delta(left, best, right);
   r.word = 16 * bd + delta;
   return r;
 }
