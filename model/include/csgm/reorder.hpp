@@ -25,20 +25,28 @@ void reorder(stream<DispTok>& in, stream<DispTok>& out, const Runtime& rt, Reord
   const int ns = (h + S - 1) / S;
   int kin = 0, kout = 0;  // stripe being taken in / emitted
   long iin = 0, iout = 0;  // pixel counters inside them
+  int xout = 0, yout = 0;  // position of the pixel emitted next (counters, no / or %)
   auto stripe_px = [&](int k) { return static_cast<long>(imin(S, h - k * S)) * w; };
 reorder_slot_loop:
   for (long t = 0; kout < ns; ++t) {
     CSGM_PRAGMA(HLS LOOP_TRIPCOUNT min = 64 max = (Cfg::MaxHeight + Cfg::StripeRows) * Cfg::MaxWidth)
     CSGM_PRAGMA(HLS PIPELINE II = 1)
+    // the stripe taken in and the stripe emitted sit in different banks
+    CSGM_PRAGMA(HLS DEPENDENCE variable = st.word inter false)
+    CSGM_PRAGMA(HLS DEPENDENCE variable = st.conf inter false)
     // emit one raster pixel of a complete stripe
     if (kout < kin) {
       const int b = kout & 1;
       DispTok o;
       o.word = st.word[b][iout];
       o.conf = st.conf[b][iout];
-      o.x = fit<16>(static_cast<int>(iout % w));
-      o.y = fit<16>(kout * S + static_cast<int>(iout / w));
+      o.x = fit<16>(xout);
+      o.y = fit<16>(yout);
       out.write(o);
+      if (++xout == w) {
+        xout = 0;
+        ++yout;
+      }
       if (++iout == stripe_px(kout)) {
         iout = 0;
         ++kout;
