@@ -75,6 +75,7 @@ if(CSGM_HLS_VENDOR)
   target_include_directories(csgm_hls_tb_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tb)
   target_include_directories(csgm_hls_tb_ref SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(csgm_hls_tb_ref PUBLIC csgm_ref csgm_params PRIVATE opencv_core opencv_imgcodecs)
+  target_compile_definitions(csgm_hls_tb_ref PRIVATE CSGM_TB_OPENCV=1)
 endif()
 
 set(_hls_tb_flags_defs CSGM_CHECK_WIDTHS CSGM_TB_DATASETS_DIR="${_hls_datasets}")

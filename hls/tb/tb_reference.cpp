@@ -4,12 +4,15 @@
 #include <algorithm>
 #include <exception>
 
+#if defined(CSGM_TB_OPENCV)
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#endif
 
 #include "csgm/ref.hpp"
 
 namespace csgm_tb {
+#if defined(CSGM_TB_OPENCV)
 namespace {
 
 /// docs/fixed_point.md s1: 16-bit -> high byte; colour -> (77 R + 150 G + 29 B + 128) >> 8.
@@ -82,6 +85,12 @@ int dataset_pairs(const std::string& root, int max_w, int max_h, std::vector<Pai
   }
   return found;
 }
+#else
+int dataset_pairs(const std::string& root, int, int, std::vector<Pair>&, std::string& note) {
+  note = " all (built without -DCSGM_TB_OPENCV: no image reader for " + root + ")";
+  return 0;
+}
+#endif
 
 bool reference(const std::string& config, const Pair& p, const csgm::Runtime& rt, RefOut& out, std::string& err) {
   const csgm::ConfigInfo* cfg = csgm::find_config(config);

@@ -114,9 +114,16 @@ check {[lindex [lindex [calls_named $calls set_top] 0] 1] eq "csgm_top"} "run_hl
 set adds [calls_named $calls add_files]
 check {[llength $adds] == 2} "run_hls.tcl: two add_files (top, testbench): $adds"
 foreach a $adds {
-  set f [expr {[lindex $a 1] eq "-tb" ? [lindex $a 2] : [lindex $a 1]}]
-  check {[file exists $f]} "run_hls.tcl: add_files $f does not exist"
-  check {[string first "-DCSGM_HLS_CONFIG=$camel" [opt $a -cflags]] >= 0} "run_hls.tcl: add_files $f without -DCSGM_HLS_CONFIG=$camel"
+  set files [expr {[lindex $a 1] eq "-tb" ? [lindex $a 2] : [lindex $a 1]}]
+  foreach f $files {
+    check {[file exists $f]} "run_hls.tcl: add_files $f does not exist"
+  }
+  check {[string first "-DCSGM_HLS_CONFIG=$camel" [opt $a -cflags]] >= 0} "run_hls.tcl: add_files $files without -DCSGM_HLS_CONFIG=$camel"
+  if {[lindex $a 1] eq "-tb"} {
+    check {[lsearch -glob $files *hls/tb/csgm_top_tb.cpp] >= 0 && [lsearch -glob $files *model/ref/reference.cpp] >= 0} "run_hls.tcl: the testbench files miss csgm_top_tb.cpp or the reference: $files"
+  } else {
+    check {[string first "-std=c++14" [opt $a -cflags]] >= 0} "run_hls.tcl: the top is not compiled as C++14"
+  }
 }
 check {[lindex [lindex [calls_named $calls set_part] 0] 1] eq $part_xcup} "run_hls.tcl: set_part $part_xcup"
 check {[opt [lindex [calls_named $calls create_clock] 0] -period] == $clock_ns} "run_hls.tcl: create_clock -period $clock_ns"

@@ -232,13 +232,13 @@ agg_slot_loop:
   for (long t = 0; t < max_slots && done < num_stripes; ++t) {
     CSGM_PRAGMA(HLS LOOP_TRIPCOUNT min = 64 max = Cfg::MaxWidth * (Cfg::MaxHeight + 2 * Cfg::StripeRows))
     CSGM_PRAGMA(HLS PIPELINE II = 1)
-    // the backward read and the forward write of a slot hit one address (read first); the path
-    // line buffers are read in the other row parity than written
-    CSGM_PRAGMA(HLS DEPENDENCE variable = st.sb_cost inter false)
-    CSGM_PRAGMA(HLS DEPENDENCE variable = st.sb_fwd inter false)
-    CSGM_PRAGMA(HLS DEPENDENCE variable = st.sb_grey inter false)
-    CSGM_PRAGMA(HLS DEPENDENCE variable = st.fwd_row inter false)
-    CSGM_PRAGMA(HLS DEPENDENCE variable = st.bwd_row inter false)
+    // The backward read and the forward write of a slot hit one stripe-buffer address (read
+    // first).  No "inter false" on the stripe buffer: the first backward pixel of a stripe reads
+    // the entry the forward unit wrote one slot earlier (a true dependence at distance 1, then 3,
+    // 5, ...), which the tool must see.  The path line buffers are written in one row parity and
+    // read in the other: an entry is read again at least w - 1 >= 4 slots after its write.
+    CSGM_PRAGMA(HLS DEPENDENCE variable = st.fwd_row inter RAW distance = 4 true)
+    CSGM_PRAGMA(HLS DEPENDENCE variable = st.bwd_row inter RAW distance = 4 true)
     // start the next backward pass once its stripe is complete and the unit is free
     if (kb < 0 && done < ready) {
       kb = done;

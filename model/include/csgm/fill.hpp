@@ -32,11 +32,8 @@ fill_slot_loop:
   for (long t = 0; t < static_cast<long>(h + 1) * w; ++t) {
     CSGM_PRAGMA(HLS LOOP_TRIPCOUNT min = 64 max = (Cfg::MaxHeight + 1) * Cfg::MaxWidth)
     CSGM_PRAGMA(HLS PIPELINE II = 1)
-    // the row taken in and the row emitted sit in different banks
-    CSGM_PRAGMA(HLS DEPENDENCE variable = st.word inter false)
-    CSGM_PRAGMA(HLS DEPENDENCE variable = st.conf inter false)
-    CSGM_PRAGMA(HLS DEPENDENCE variable = st.run inter false)
-    CSGM_PRAGMA(HLS DEPENDENCE variable = st.run_end inter false)
+    // no DEPENDENCE ... inter false on the two banks: at the bank switch the entry written last is
+    // read one slot later (a true dependence at distance 1, docs/hls.md "II per stage")
     if (row >= 1) {
       const int b = (row - 1) & 1;
       if (x == 0) left = kDispInvalid;

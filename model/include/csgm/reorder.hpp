@@ -31,9 +31,8 @@ reorder_slot_loop:
   for (long t = 0; kout < ns; ++t) {
     CSGM_PRAGMA(HLS LOOP_TRIPCOUNT min = 64 max = (Cfg::MaxHeight + Cfg::StripeRows) * Cfg::MaxWidth)
     CSGM_PRAGMA(HLS PIPELINE II = 1)
-    // the stripe taken in and the stripe emitted sit in different banks
-    CSGM_PRAGMA(HLS DEPENDENCE variable = st.word inter false)
-    CSGM_PRAGMA(HLS DEPENDENCE variable = st.conf inter false)
+    // no DEPENDENCE ... inter false on the two banks: at the bank switch the entry written last is
+    // read one slot later (a true dependence at distance 1, docs/hls.md "II per stage")
     // emit one raster pixel of a complete stripe
     if (kout < kin) {
       const int b = kout & 1;
