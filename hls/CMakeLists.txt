@@ -112,7 +112,7 @@ foreach(item ${CSGM_HLS_TB_CONFIGS})
                        PASS_REGULAR_EXPRESSION "PASSED: csgm_top equals the reference")
   # the comparison can fail: one flipped word must be reported (output, stage, x, y, both values,
   # seed) and end the run with the failure line; a crash prints neither
-  add_test(NAME HlsCsim.${cfg}.DetectsMismatch COMMAND ${_tb} --no-datasets --random 1)
+  add_test(NAME HlsCsim.${cfg}.DetectsMismatch COMMAND ${_tb} --no-datasets --random 1 --max-frames 1)
   set_tests_properties(HlsCsim.${cfg}.DetectsMismatch PROPERTIES LABELS hls TIMEOUT 120 ENVIRONMENT "CSGM_TB_INJECT_FAULT=1"
       PASS_REGULAR_EXPRESSION "MISMATCH m_axis disparity word \\(stage median\\) at x=[0-9]+ y=[0-9]+: got [0-9]+, expected [0-9]+ \\[pair random [0-9]+x[0-9]+, variant defaults, seed 1\\].*FAILED: csgm_top differs from the reference")
 endforeach()

@@ -84,6 +84,22 @@ TEST(HlsEngine, RegisteredAsHls) {
   EXPECT_FALSE(make_engine("hls", "no_such_config"));
 }
 
+// Where ap_int.h was found the engine runs the HLS top under the vendor's types (csgm::vendor::,
+// hls/CMakeLists.txt), which the frame statistics report.
+TEST(HlsEngine, BuiltWithVendorTypes) {
+#if CSGM_HLS_ENGINE_VENDOR
+  auto e = make_hls_engine("small");
+  ASSERT_TRUE(e);
+  std::mt19937_64 rng(3);
+  const GreyPair p = random_pair(24, 12, 16, rng);
+  const FrameResult r = e->run(p, defaults_for(*e, 24, 12));
+  ASSERT_EQ(r.stats.count("vendor_types"), 1u);
+  EXPECT_EQ(r.stats.at("vendor_types"), 1.0);
+#else
+  GTEST_SKIP() << "no ap_int.h in this build: the hls engine uses native types";
+#endif
+}
+
 TEST(HlsEngine, RejectsInvalidRuntime) {
   auto e = make_hls_engine("small");
   ASSERT_TRUE(e);
