@@ -119,6 +119,9 @@ endforeach()
 
 foreach(cfg ${CSGM_HLS_CSIM_FULL_CONFIGS})
   if(NOT TARGET csgm_top_tb_${cfg})
+    add_test(NAME HlsCsim.${cfg}.Full COMMAND ${CMAKE_COMMAND} -E echo
+             "SKIPPED: no testbench for ${cfg} (no ap_int.h, or ${cfg} not in CSGM_HLS_TB_CONFIGS)")
+    set_tests_properties(HlsCsim.${cfg}.Full PROPERTIES LABELS "hls;full" SKIP_REGULAR_EXPRESSION "SKIPPED")
     continue()
   endif()
   add_test(NAME HlsCsim.${cfg}.Full COMMAND csgm_top_tb_${cfg} --require-datasets --random 4)

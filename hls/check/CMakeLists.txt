@@ -30,7 +30,11 @@ endforeach()
 
 # The pragma text reaches the tool unexpanded (pragma_text.py): under the vendor headers, with g++
 # and with clang++ (label hls).
-foreach(_pt_cxx ${CMAKE_CXX_COMPILER} ${CSGM_CLANGXX})
+set(_pt_compilers ${CMAKE_CXX_COMPILER})
+if(CSGM_CLANGXX)
+  list(APPEND _pt_compilers ${CSGM_CLANGXX})
+endif()
+foreach(_pt_cxx ${_pt_compilers})
   if(_pt_cxx STREQUAL CMAKE_CXX_COMPILER)
     set(_pt_name HlsPragmaText.NoMacroExpansion)
   else()
