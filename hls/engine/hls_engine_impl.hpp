@@ -1,7 +1,9 @@
 // HlsEngineImpl<Cfg>: packs a GreyPair into AXI4-Stream beats, runs csgm::hls_top::top<Cfg> (the
 // DATAFLOW region of the HLS top, C simulation) and unpacks m_axis (disparity words) and
 // m_axis_aux (unfilled words, confidence).  The top keeps its stage state in static instances (one
-// per configuration), so frames of one configuration are serialised by a mutex.
+// per configuration), so frames of one configuration are serialised by a mutex.  Compiled with the
+// vendor's types where hls/CMakeLists.txt finds ap_int.h (csgm::vendor::..., docs/hls.md "Type
+// modes"), else with the native ones.
 #pragma once
 
 #include <chrono>
