@@ -23,13 +23,22 @@ struct CostSadState {
 template <class Cfg>
 void cost_sad(stream<PixelBeat>& in, stream<CostTok<Cfg>>& out, const Runtime& rt, CostSadState<Cfg>& st) {
   CSGM_PRAGMA(HLS INLINE off)
-  constexpr int Rx = (Cfg::CensusW - 1) / 2, Ry = (Cfg::CensusH - 1) / 2, Rows = Cfg::CensusH;
+  constexpr int Rx = (Cfg::CensusW - 1) / 2, Ry = (Cfg::CensusH - 1) / 2, Rows = Cfg::CensusH,
+                Cols = Cfg::CensusW, D = Cfg::MaxDisp;
   const int w = rt.width, h = rt.height, nd = rt.num_disp;
   st.framing_errors = 0;
-  int acc[Cfg::MaxDisp];
+  int wslot = 0;  // line-buffer row of row y (y mod Rows, by a counter)
 sad_row_loop:
   for (int y = 0; y < h + Ry; ++y) {
     CSGM_PRAGMA(HLS LOOP_TRIPCOUNT min = 8 max = Cfg::MaxHeight + Ry)
+    // window row j is image row y - 2Ry + j, in line-buffer row (wslot + 1 + j) mod Rows
+    int slot[Rows];
+  sad_slots:
+    for (int j = 0; j < Rows; ++j) {
+      CSGM_PRAGMA(HLS UNROLL)
+      const int sj = wslot + 1 + j;
+      slot[j] = sj >= Rows ? sj - Rows : sj;
+    }
   sad_col_loop:
     for (int x = 0; x < w + Rx; ++x) {
       CSGM_PRAGMA(HLS LOOP_TRIPCOUNT min = 8 max = Cfg::MaxWidth + Rx)
@@ -37,41 +46,53 @@ sad_row_loop:
       if (y < h && x < w) {
         const PixelBeat b = in.read();
         if (b.sof != (x == 0 && y == 0) || b.eol != (x == w - 1)) ++st.framing_errors;
-        st.left[y % Rows][x] = b.left;
-        st.right[y % Rows][x] = b.right;
+        st.left[wslot][x] = b.left;
+        st.right[wslot][x] = b.right;
       }
       // the output pixel (xo, yo) needs columns up to xo + Rx of the right image too: xr <= xo
       const int xo = x - Rx, yo = y - Ry;
-      if (xo < 0 || yo < 0) continue;
-    sad_init:
-      for (int d = 0; d < nd; ++d) acc[d] = 0;
-    sad_window_rows:
-      for (int dy = -Ry; dy <= Ry; ++dy) {
-        const int yy = yo + dy;
-        if (yy < 0 || yy >= h) continue;
-        const uint_t<8>* lrow = st.left[yy % Rows];
-        const uint_t<8>* rrow = st.right[yy % Rows];
-      sad_window_cols:
-        for (int dx = -Rx; dx <= Rx; ++dx) {
-          const int xl = xo + dx;
-          if (xl < 0 || xl >= w) continue;
-          const int lv = lrow[xl];
-        sad_lanes:
-          for (int d = 0; d < nd; ++d) {
-            const int xr = (xo - d > 0 ? xo - d : 0) + dx;
-            const bool in_r = xr >= 0 && xr < w;
-            const int diff = lv - rrow[in_r ? xr : 0];
-            acc[d] += in_r ? (diff < 0 ? -diff : diff) : 0;
+      if (xo >= 0 && yo >= 0) {
+        // constant bounds, masks for the window border and for d >= nd
+        int acc[D];
+      sad_init:
+        for (int d = 0; d < D; ++d) {
+          CSGM_PRAGMA(HLS UNROLL)
+          acc[d] = 0;
+        }
+      sad_window_rows:
+        for (int j = 0; j < Rows; ++j) {
+          CSGM_PRAGMA(HLS UNROLL)
+          const int yy = yo - Ry + j;
+          const bool row_in = yy >= 0 && yy < h;
+          const uint_t<8>* lrow = st.left[slot[j]];
+          const uint_t<8>* rrow = st.right[slot[j]];
+        sad_window_cols:
+          for (int i = 0; i < Cols; ++i) {
+            CSGM_PRAGMA(HLS UNROLL)
+            const int xl = xo - Rx + i;
+            const bool in_l = row_in && xl >= 0 && xl < w;
+            const int lv = lrow[in_l ? xl : 0];
+          sad_lanes:
+            for (int d = 0; d < D; ++d) {
+              CSGM_PRAGMA(HLS UNROLL)
+              const int xr = (xo - d > 0 ? xo - d : 0) - Rx + i;
+              const bool in_r = in_l && d < nd && xr >= 0 && xr < w;
+              const int diff = lv - rrow[in_r ? xr : 0];
+              acc[d] += in_r ? iabs(diff) : 0;
+            }
           }
         }
+        CostTok<Cfg> o;
+      sad_out:
+        for (int d = 0; d < D; ++d) {
+          CSGM_PRAGMA(HLS UNROLL)
+          o.c[d] = fit<8>(d < nd ? acc[d] >> Cfg::SadShift : 0);
+        }
+        o.grey = st.left[slot[Ry]][xo];
+        out.write(o);
       }
-      CostTok<Cfg> o;
-    sad_out:
-      for (int d = 0; d < nd; ++d) o.c[d] = fit<8>(acc[d] >> Cfg::SadShift);
-      for (int d = nd; d < Cfg::MaxDisp; ++d) o.c[d] = 0;
-      o.grey = st.left[yo % Rows][xo];
-      out.write(o);
     }
+    wslot = wslot + 1 == Rows ? 0 : wslot + 1;
   }
 }
 
