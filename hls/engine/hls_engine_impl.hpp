@@ -1,7 +1,9 @@
 // HlsEngineImpl<Cfg>: packs a GreyPair into AXI4-Stream beats, runs csgm::hls_top::top<Cfg> (the
 // DATAFLOW region of the HLS top, C simulation) and unpacks m_axis (disparity words) and
 // m_axis_aux (unfilled words, confidence).  The top keeps its stage state in static instances (one
-// per configuration), so frames of one configuration are serialised by a mutex.
+// per configuration), so frames of one configuration are serialised by a mutex.  Compiled with the
+// vendor's types where hls/CMakeLists.txt finds ap_int.h (csgm::vendor::..., docs/hls.md "Type
+// modes"), else with the native ones.
 #pragma once
 
 #include <chrono>
@@ -11,7 +13,8 @@
 #include "csgm/engine.hpp"
 #include "csgm_top.hpp"
 
-namespace csgm::detail {
+namespace csgm {
+namespace detail {
 
 template <class Cfg>
 class HlsEngineImpl final : public Engine {
@@ -30,7 +33,9 @@ class HlsEngineImpl final : public Engine {
     stream<AxisPair> s_axis("s_axis");
     stream<AxisDisp> m_axis("m_axis");
     stream<AxisAux> m_aux("m_axis_aux");
-    s_axis.reserve(n);
+#if !CSGM_HLS
+    s_axis.reserve(n);  // the native C-simulation stream only
+#endif
     for (int y = 0; y < p.height; ++y)
       for (int x = 0; x < p.width; ++x) {
         const size_t i = static_cast<size_t>(y) * p.width + x;
@@ -63,6 +68,7 @@ class HlsEngineImpl final : public Engine {
     r.framing_errors = 0;
     r.stats["out_sideband_errors"] = static_cast<double>(sideband_errors);
     r.stats["c_simulation"] = 1;
+    r.stats["vendor_types"] = CSGM_HLS;  // 1: ap_uint / hls::stream (csgm::vendor::), 0: native
     return r;
   }
 
@@ -74,4 +80,5 @@ class HlsEngineImpl final : public Engine {
   ConfigInfo info_;
 };
 
-}  // namespace csgm::detail
+}  // namespace detail
+}  // namespace csgm

@@ -6,6 +6,7 @@
 #include "csgm/types.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 template <class Cfg>
 struct FillState {
@@ -31,6 +32,8 @@ fill_slot_loop:
   for (long t = 0; t < static_cast<long>(h + 1) * w; ++t) {
     CSGM_PRAGMA(HLS LOOP_TRIPCOUNT min = 64 max = (Cfg::MaxHeight + 1) * Cfg::MaxWidth)
     CSGM_PRAGMA(HLS PIPELINE II = 1)
+    // no DEPENDENCE ... inter false on the two banks: at the bank switch the entry written last is
+    // read one slot later (a true dependence at distance 1, docs/hls.md "II per stage")
     if (row >= 1) {
       const int b = (row - 1) & 1;
       if (x == 0) left = kDispInvalid;
@@ -73,4 +76,5 @@ fill_slot_loop:
   }
 }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm

@@ -10,6 +10,7 @@
 #include "csgm/types.hpp"
 
 namespace csgm {
+inline namespace CSGM_TYPE_NS {
 
 template <class Cfg>
 struct LrCheckState {
@@ -34,6 +35,8 @@ lr_slot_loop:
   for (long t = 0; t < static_cast<long>(h + 1) * w; ++t) {
     CSGM_PRAGMA(HLS LOOP_TRIPCOUNT min = 64 max = (Cfg::MaxHeight + 1) * Cfg::MaxWidth)
     CSGM_PRAGMA(HLS PIPELINE II = 1)
+    // no DEPENDENCE ... inter false on the two banks: at the bank switch the entry written last is
+    // read one slot later (a true dependence at distance 1, docs/hls.md "II per stage")
     if (row >= 1) {
       const int b = (row - 1) & 1;
       const int x = w - 1 - i;
@@ -68,20 +71,22 @@ lr_slot_loop:
       // slot j is xr = x - j; d = j arrives in decreasing order for a fixed xr, so "<=" keeps the
       // lowest d on a tie
     lr_right_lanes:
-      for (int j = 0; j < nd; ++j) {
+      for (int j = 0; j < Cfg::MaxDisp; ++j) {
+        CSGM_PRAGMA(HLS UNROLL)
         const uint_t<16> v = tk.s[j];
-        const bool take = v <= st.wbest[j];
+        const bool take = j < nd && v <= st.wbest[j];
         st.wbest[j] = take ? v : st.wbest[j];
         st.wdisp[j] = take ? static_cast<uint_t<16>>(j) : st.wdisp[j];
       }
       st.rdisp[b][x] = st.wdisp[0];  // xr = x is final
+      // shift by one slot (constant bounds); slots from nd - 1 on restart empty
     lr_shift:
-      for (int j = 0; j + 1 < nd; ++j) {
-        st.wbest[j] = st.wbest[j + 1];
-        st.wdisp[j] = st.wdisp[j + 1];
+      for (int j = 0; j < Cfg::MaxDisp; ++j) {
+        CSGM_PRAGMA(HLS UNROLL)
+        const bool keep = j + 1 < nd;
+        st.wbest[j] = keep ? st.wbest[j + 1 < Cfg::MaxDisp ? j + 1 : j] : static_cast<uint_t<16>>(0xFFFF);
+        st.wdisp[j] = keep ? st.wdisp[j + 1 < Cfg::MaxDisp ? j + 1 : j] : static_cast<uint_t<16>>(0);
       }
-      st.wbest[nd - 1] = 0xFFFF;
-      st.wdisp[nd - 1] = 0;
     }
     if (++i == w) {
       i = 0;
@@ -90,4 +95,5 @@ lr_slot_loop:
   }
 }
 
+}  // namespace CSGM_TYPE_NS
 }  // namespace csgm
