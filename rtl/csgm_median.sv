@@ -7,12 +7,15 @@
 // Schedule: beat (xi, yi) emits (xi - 1, yi - 1) for xi >= 1, and beat (0, yi) emits (w-1, yi-2)
 // (its right column is replicated, so it needs no further input).  After the last input
 // pixel the stage makes w + 1 flush beats (the bottom row is replicated).  With median off the
-// centre word passes unchanged through the same schedule.
+// centre word passes unchanged through the same schedule.  Pipeline (global stall, all on ce):
+// line-buffer read, window, border rule, then the network over ceil(9 / LayersPerStage) stages and
+// the output register.
 module csgm_median #(
   parameter int MaxWidth = csgm_params_pkg::MaxWidth,
   parameter int XW       = csgm_params_pkg::XW,
   parameter int YW       = csgm_params_pkg::YW,
-  parameter int PayW     = 24
+  parameter int PayW     = 24,
+  parameter int LayersPerStage = 2   // compare-exchange layers of the median network per stage
 ) (
   input  logic                        clk_i,
   input  logic                        rst_ni,
@@ -170,40 +173,96 @@ module csgm_median #(
     p[16*8 +: 16] = word_at(cr, bot_rep ? 1 : 2);
   end
 
-  // median of nine: the 19 compare-exchange network of the model (any correct network gives the
-  // same value: the 5th smallest)
-  logic [9*16-1:0] q;
-  logic [15:0]      t;
-`define CSGM_CX(I, J) if (q[16*(J) +: 16] < q[16*(I) +: 16]) begin t = q[16*(I) +: 16]; q[16*(I) +: 16] = q[16*(J) +: 16]; q[16*(J) +: 16] = t; end
-  always_comb begin
-    t = '0;
-    q = p;
-    `CSGM_CX(1, 2) `CSGM_CX(4, 5) `CSGM_CX(7, 8)
-    `CSGM_CX(0, 1) `CSGM_CX(3, 4) `CSGM_CX(6, 7)
-    `CSGM_CX(1, 2) `CSGM_CX(4, 5) `CSGM_CX(7, 8)
-    `CSGM_CX(0, 3) `CSGM_CX(5, 8) `CSGM_CX(4, 7)
-    `CSGM_CX(3, 6) `CSGM_CX(1, 4) `CSGM_CX(2, 5)
-    `CSGM_CX(4, 7) `CSGM_CX(4, 2) `CSGM_CX(6, 4)
-    `CSGM_CX(4, 2)
+  // window register: the border rule above is one stage, the network below starts from registers
+  logic            vw_q;
+  logic [9*16-1:0] pw_q;
+  logic [PayW-1:0] payw_q;
+  logic [csgm_pkg::FlagsW-1:0] fw_q;
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) vw_q <= 1'b0;
+    else if (ce) vw_q <= v2_q;
   end
-`undef CSGM_CX
+  always_ff @(posedge clk_i) begin
+    if (ce && v2_q) begin
+      pw_q   <= p;
+      payw_q <= cc[PixW + 16 +: PayW];
+      fw_q[csgm_pkg::FlagSof] <= xo2_q == '0 && yo2_q == '0;
+      fw_q[csgm_pkg::FlagSol] <= xo2_q == '0;
+      fw_q[csgm_pkg::FlagEol] <= xo2_q == width_i - XW'(1);
+      fw_q[csgm_pkg::FlagEof] <= xo2_q == width_i - XW'(1) && yo2_q == height_i - YW'(1);
+    end
+  end
+
+  // median of nine: the 19 compare-exchanges of the model in its order (any correct network gives
+  // the same value: the 5th smallest), grouped into 9 layers of independent exchanges; a pipeline
+  // register after every LayersPerStage layers (NetStages stages, all on ce).
+  function automatic logic [9*16-1:0] cx(input logic [9*16-1:0] v, input int i, input int j);
+    cx = v;
+    if (v[16*j +: 16] < v[16*i +: 16]) begin
+      cx[16*i +: 16] = v[16*j +: 16];
+      cx[16*j +: 16] = v[16*i +: 16];
+    end
+  endfunction
+  function automatic logic [9*16-1:0] layer(input logic [9*16-1:0] v, input int l);
+    case (l)
+      0, 2:    layer = cx(cx(cx(v, 1, 2), 4, 5), 7, 8);
+      1:       layer = cx(cx(cx(v, 0, 1), 3, 4), 6, 7);
+      3:       layer = cx(cx(cx(v, 0, 3), 5, 8), 4, 7);
+      4:       layer = cx(cx(cx(v, 3, 6), 1, 4), 2, 5);
+      5:       layer = cx(v, 4, 7);
+      6, 8:    layer = cx(v, 4, 2);
+      default: layer = cx(v, 6, 4);   // 7
+    endcase
+  endfunction
+  localparam int NetLayers = 9;
+  localparam int NetStages = (NetLayers + LayersPerStage - 1) / LayersPerStage;
+  for (genvar l = 0; l < NetLayers; l++) begin : g_net
+    localparam bit Reg = ((l + 1) % LayersPerStage == 0) || l == NetLayers - 1;
+    logic [9*16-1:0] qin, qd, q;
+    logic            vin, vld;
+    if (l == 0) begin : g_first
+      assign qin = pw_q;  assign vin = vw_q;
+    end else begin : g_next
+      assign qin = g_net[l-1].q;  assign vin = g_net[l-1].vld;
+    end
+    assign qd = layer(qin, l);
+    if (Reg) begin : g_reg
+      always_ff @(posedge clk_i) begin
+        if (!rst_ni) vld <= 1'b0;
+        else if (ce) vld <= vin;
+      end
+      always_ff @(posedge clk_i) begin
+        if (ce) q <= qd;
+      end
+    end else begin : g_comb
+      assign q = qd;  assign vld = vin;
+    end
+  end
+  // the centre word (median off), the payload and the flags wait beside the network
+  logic [15:0]                 cw_n;
+  logic [PayW-1:0]             pay_n;
+  logic [csgm_pkg::FlagsW-1:0] f_n;
+  csgm_delay #(.Width(16 + PayW + csgm_pkg::FlagsW), .Depth(NetStages)) u_side (
+    .clk_i, .ce_i(ce), .d_i({pw_q[16*4 +: 16], payw_q, fw_q}), .q_o({cw_n, pay_n, f_n})
+  );
+  logic [9*16-1:0] qn;
+  assign qn = g_net[NetLayers-1].q;
 
   logic out_valid_q;
   always_ff @(posedge clk_i) begin
     if (!rst_ni) out_valid_q <= 1'b0;
-    else if (ce) out_valid_q <= v2_q;
+    else if (ce) out_valid_q <= g_net[NetLayers-1].vld;
   end
   always_ff @(posedge clk_i) begin
-    if (ce && v2_q) begin
-      out_word_o <= median_i ? q[16*4 +: 16] : p[16*4 +: 16];
-      out_pay_o  <= cc[PixW + 16 +: PayW];
-      out_flags_o[csgm_pkg::FlagSof] <= xo2_q == '0 && yo2_q == '0;
-      out_flags_o[csgm_pkg::FlagSol] <= xo2_q == '0;
-      out_flags_o[csgm_pkg::FlagEol] <= xo2_q == width_i - XW'(1);
-      out_flags_o[csgm_pkg::FlagEof] <= xo2_q == width_i - XW'(1) && yo2_q == height_i - YW'(1);
+    if (ce && g_net[NetLayers-1].vld) begin
+      out_word_o  <= median_i ? qn[16*4 +: 16] : cw_n;
+      out_pay_o   <= pay_n;
+      out_flags_o <= f_n;
     end
   end
   assign out_valid_o = out_valid_q;
+  logic unused_net;   // the network's other entries
+  assign unused_net = ^{qn[16*9-1:16*5], qn[16*4-1:0]};
 
 `ifndef SYNTHESIS
   always_ff @(posedge clk_i) begin

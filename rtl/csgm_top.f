@@ -4,6 +4,9 @@
 csgm_pkg.sv
 csgm_ram_sdp.sv
 csgm_stream_check.sv
+csgm_delay.sv
+csgm_argmin.sv
+csgm_divider.sv
 csgm_census.sv
 csgm_cost.sv
 csgm_sgm_path.sv
