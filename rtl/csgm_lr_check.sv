@@ -71,34 +71,36 @@ module csgm_lr_check #(
   logic [A-1:0]        wb_q [MaxDisp];
   logic [DispIdxW-1:0] wd_q [MaxDisp];
   logic                wv_q [MaxDisp];
-  logic [A-1:0]        wb_n [MaxDisp];
-  logic [DispIdxW-1:0] wd_n [MaxDisp];
-  logic                wv_n [MaxDisp];
-  always_comb begin
-    for (int j = 0; j < MaxDisp; j++) begin
-      // slot j after this pixel: the old slot j+1 (xr = x - j from x+1), nothing at a row start
-      if (j + 1 < MaxDisp && !in_flags_i[csgm_pkg::FlagSol]) begin
-        wb_n[j] = wb_q[(j + 1) % MaxDisp];
-        wd_n[j] = wd_q[(j + 1) % MaxDisp];
-        wv_n[j] = wv_q[(j + 1) % MaxDisp];
-      end else begin
-        wb_n[j] = '0;
-        wd_n[j] = '0;
-        wv_n[j] = 1'b0;
-      end
-      if (32'(j) < 32'(num_disp_i) && (!wv_n[j] || in_s_i[j*A +: A] <= wb_n[j])) begin
-        wb_n[j] = in_s_i[j*A +: A];
-        wd_n[j] = DispIdxW'(j);
-        wv_n[j] = 1'b1;
-      end
-    end
-  end
-  // per-slot registers (generate: Verilator does not unroll long loops of array assignments)
+  logic [MaxDisp*A-1:0]        wb_n;
+  logic [MaxDisp*DispIdxW-1:0] wd_n;
+  logic [MaxDisp-1:0]          wv_n;
   for (genvar j = 0; j < MaxDisp; j++) begin : g_window
+    // slot j after this pixel: the old slot j+1 (xr = x - j from x+1), nothing at a row start
+    logic [A-1:0]        ob;
+    logic [DispIdxW-1:0] od;
+    logic                ov;
+    if (j + 1 < MaxDisp) begin : g_shift
+      assign ob = in_flags_i[csgm_pkg::FlagSol] ? '0 : wb_q[j+1];
+      assign od = in_flags_i[csgm_pkg::FlagSol] ? '0 : wd_q[j+1];
+      assign ov = !in_flags_i[csgm_pkg::FlagSol] && wv_q[j+1];
+    end else begin : g_last
+      assign ob = '0;
+      assign od = '0;
+      assign ov = 1'b0;
+    end
+    // the new candidate d = j is lower than every d in the old slot: entry 0, so it wins a tie
+    logic unused_v, unused_p;
+    csgm_argmin #(.N(2), .W(A), .IdxW(DispIdxW), .LevelsPerStage(0), .PayW(1)) u_min (
+      .clk_i, .rst_ni, .ce_i(1'b0), .valid_i(1'b0),
+      .val_i({ob, in_s_i[j*A +: A]}), .idx_i({od, DispIdxW'(j)}), .en_i({ov, 32'(j) < 32'(num_disp_i)}),
+      .pay_i(1'b0), .valid_o(unused_v), .min_o(wb_n[j*A +: A]), .idx_o(wd_n[j*DispIdxW +: DispIdxW]),
+      .any_o(wv_n[j]), .pay_o(unused_p)
+    );
+    // per-slot registers (generate: Verilator does not unroll long loops of array assignments)
     always_ff @(posedge clk_i) begin
       if (in_beat) begin
-        wb_q[j] <= wb_n[j];
-        wd_q[j] <= wd_n[j];
+        wb_q[j] <= wb_n[j*A +: A];
+        wd_q[j] <= wd_n[j*DispIdxW +: DispIdxW];
         wv_q[j] <= wv_n[j];
       end
     end
@@ -108,7 +110,7 @@ module csgm_lr_check #(
   logic [DispIdxW-1:0] hist_q [K];
   logic [DispIdxW-1:0] hist_n [MaxDisp];
   always_comb begin
-    hist_n[0] = wd_n[0];   // in flush beats a don't-care: no evaluated pixel refers to it
+    hist_n[0] = wd_n[0 +: DispIdxW];   // in flush beats a don't-care: no evaluated pixel refers to it
     for (int i = 1; i < MaxDisp; i++) hist_n[i] = hist_q[i-1];
   end
   for (genvar i = 0; i < K; i++) begin : g_hist
@@ -147,28 +149,52 @@ module csgm_lr_check #(
   logic [csgm_pkg::FlagsW-1:0] lf;
   assign {lw, ld, lc, lx, lf} = dl_q[K-1];
 
-  logic [DispIdxW-1:0] dr;
-  logic [DispIdxW:0]   dd;
-  logic                bad;
+  // check stage: the leaving pixel and dR(x - d*), registered, so the compare with the tolerance
+  // does not follow the window update of this beat (hist_n[0])
+  logic [MaxDisp*DispIdxW-1:0] hist_v;
+  logic [DispIdxW-1:0]         dr, dr_at;
   always_comb begin
-    dr = '0;
-    for (int i = 0; i < MaxDisp; i++) begin
-      if (32'(i) == 32'(K) - 32'(ld)) dr = hist_n[i];   // dR(x - d*)
+    for (int i = 0; i < MaxDisp; i++) hist_v[i*DispIdxW +: DispIdxW] = hist_n[i];
+    dr_at = DispIdxW'(K) - ld;                              // d* <= K: always a slot of the history
+    dr    = hist_v[32'(dr_at)*DispIdxW +: DispIdxW];        // dR(x - d*)
+  end
+  logic                        cv_q, cinv_q;
+  logic [15:0]                 cw_q;
+  logic [DispIdxW-1:0]         cd_q, cr_q;
+  logic [7:0]                  cc_q;
+  logic [csgm_pkg::FlagsW-1:0] cf_q;
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) cv_q <= 1'b0;
+    else if (ce) cv_q <= beat && dv_q[K-1];
+  end
+  always_ff @(posedge clk_i) begin
+    if (beat && dv_q[K-1]) begin
+      cw_q   <= lw;
+      cd_q   <= ld;
+      cr_q   <= dr;
+      cc_q   <= lc;
+      cf_q   <= lf;
+      cinv_q <= lx < XW'(ld);   // the right pixel x - d* is outside the image
     end
-    dd  = (ld > dr) ? {1'b0, ld - dr} : {1'b0, dr - ld};
-    bad = lx < XW'(ld) || dd > (DispIdxW+1)'(lr_tol_i);
+  end
+
+  logic [DispIdxW:0] dd;
+  logic              bad;
+  always_comb begin
+    dd  = (cd_q > cr_q) ? {1'b0, cd_q - cr_q} : {1'b0, cr_q - cd_q};
+    bad = cinv_q || dd > (DispIdxW+1)'(lr_tol_i);
   end
 
   logic out_valid_q;
   always_ff @(posedge clk_i) begin
     if (!rst_ni) out_valid_q <= 1'b0;
-    else if (ce) out_valid_q <= beat && dv_q[K-1];
+    else if (ce) out_valid_q <= cv_q;
   end
   always_ff @(posedge clk_i) begin
-    if (beat && dv_q[K-1]) begin
-      out_word_o  <= (lr_check_i && lw != 16'hFFFF && bad) ? 16'hFFFF : lw;
-      out_conf_o  <= lc;
-      out_flags_o <= lf;
+    if (ce && cv_q) begin
+      out_word_o  <= (lr_check_i && cw_q != 16'hFFFF && bad) ? 16'hFFFF : cw_q;
+      out_conf_o  <= cc_q;
+      out_flags_o <= cf_q;
     end
   end
   assign out_valid_o = out_valid_q;

@@ -15,7 +15,7 @@ module csgm_median #(
   parameter int XW       = csgm_params_pkg::XW,
   parameter int YW       = csgm_params_pkg::YW,
   parameter int PayW     = 24,
-  parameter int LayersPerStage = 2   // compare-exchange layers of the median network per stage
+  parameter int LayersPerStage = 1   // compare-exchange layers of the median network per stage
 ) (
   input  logic                        clk_i,
   input  logic                        rst_ni,
@@ -132,45 +132,44 @@ module csgm_median #(
   end
 
   // stage 2: window
-  logic          v2_q, tail2_q;
-  logic [XW-1:0] xo2_q;
-  logic [YW-1:0] yo2_q;
+  logic          v2_q, tail2_q, left2_q, top2_q, bot2_q, eol2_q;
   always_ff @(posedge clk_i) begin
     if (!rst_ni) v2_q <= 1'b0;
     else if (ce) v2_q <= v1_q && has1_q;
   end
   always_ff @(posedge clk_i) begin
     if (ce && v1_q) begin
-      xo2_q   <= xo1_q;
-      yo2_q   <= yo1_q;
       tail2_q <= tail1_q;
+      left2_q <= xo1_q == '0;                    // the output pixel's border position
+      top2_q  <= yo1_q == '0;
+      bot2_q  <= yo1_q == height_i - YW'(1);
+      eol2_q  <= xo1_q == width_i - XW'(1);
     end
   end
 
   // replicate border: columns, then rows (index 0 = top = oldest row)
   logic [3*PixW-1:0] cl, cc, cr;
-  assign cl = (xo2_q == '0) ? c1_q : c2_q;
+  assign cl = left2_q ? c1_q : c2_q;
   assign cc = c1_q;
   assign cr = tail2_q ? c1_q : c0_q;
-  logic top_rep, bot_rep;
-  assign top_rep = yo2_q == '0;
-  assign bot_rep = yo2_q == height_i - YW'(1);
-
-  function automatic logic [15:0] word_at(input logic [3*PixW-1:0] col, input int row);
-    word_at = col[row*PixW +: 16];
+  // window rows, top (oldest) first; the border rows replicate the centre row (constant selects:
+  // no row index arithmetic)
+  function automatic logic [15:0] row_word(input logic [15:0] w0, input logic [15:0] w1, input logic [15:0] w2,
+                                           input logic top_i, input logic bot_i, input int r);
+    if (r == 0)      row_word = top_i ? w1 : w0;
+    else if (r == 1) row_word = w1;
+    else             row_word = bot_i ? w1 : w2;
   endfunction
 
+  logic unused_cols;   // the payload of the side columns (only the centre's comes out)
+  assign unused_cols = ^{cl, cc, cr};
   logic [9*16-1:0] p;   // p[16*i +: 16]: window entry i, raster order
   always_comb begin
-    p[16*0 +: 16] = word_at(cl, top_rep ? 1 : 0);
-    p[16*1 +: 16] = word_at(cc, top_rep ? 1 : 0);
-    p[16*2 +: 16] = word_at(cr, top_rep ? 1 : 0);
-    p[16*3 +: 16] = word_at(cl, 1);
-    p[16*4 +: 16] = word_at(cc, 1);
-    p[16*5 +: 16] = word_at(cr, 1);
-    p[16*6 +: 16] = word_at(cl, bot_rep ? 1 : 2);
-    p[16*7 +: 16] = word_at(cc, bot_rep ? 1 : 2);
-    p[16*8 +: 16] = word_at(cr, bot_rep ? 1 : 2);
+    for (int r = 0; r < 3; r++) begin
+      p[16*(3*r+0) +: 16] = row_word(cl[0 +: 16], cl[PixW +: 16], cl[2*PixW +: 16], top2_q, bot2_q, r);
+      p[16*(3*r+1) +: 16] = row_word(cc[0 +: 16], cc[PixW +: 16], cc[2*PixW +: 16], top2_q, bot2_q, r);
+      p[16*(3*r+2) +: 16] = row_word(cr[0 +: 16], cr[PixW +: 16], cr[2*PixW +: 16], top2_q, bot2_q, r);
+    end
   end
 
   // window register: the border rule above is one stage, the network below starts from registers
@@ -186,10 +185,10 @@ module csgm_median #(
     if (ce && v2_q) begin
       pw_q   <= p;
       payw_q <= cc[PixW + 16 +: PayW];
-      fw_q[csgm_pkg::FlagSof] <= xo2_q == '0 && yo2_q == '0;
-      fw_q[csgm_pkg::FlagSol] <= xo2_q == '0;
-      fw_q[csgm_pkg::FlagEol] <= xo2_q == width_i - XW'(1);
-      fw_q[csgm_pkg::FlagEof] <= xo2_q == width_i - XW'(1) && yo2_q == height_i - YW'(1);
+      fw_q[csgm_pkg::FlagSof] <= left2_q && top2_q;
+      fw_q[csgm_pkg::FlagSol] <= left2_q;
+      fw_q[csgm_pkg::FlagEol] <= eol2_q;
+      fw_q[csgm_pkg::FlagEof] <= eol2_q && bot2_q;
     end
   end
 

@@ -7,10 +7,11 @@
 //   argmin tree (csgm_argmin, TreeLevels comparator levels per stage)
 //   mask and neighbours: the lanes |d - d*| >= 2, S(d* - 1), S(d* + 1)
 //   second-best tree (csgm_argmin)
-//   E1: S2 - S*, S(d*-1) + S(d*+1), |S(d*-1) - S(d*+1)|, 100 S* and (100 - U) S2
-//   E2: 255 (S2 - S*), den = a + b - 2c, 16 |a - b|, the uniqueness compare
-//   confidence division (8 quotient bits over DivStages stages) from E2; E3: 16 |a - b| + den,
-//   subpixel division (4 bits over DivStages - 1 stages) from E3, so both end together
+//   E1: S2 - S*, S(d*-1) + S(d*+1), |S(d*-1) - S(d*+1)|, partial sums of 100 S* and (100 - U) S2
+//   E2: 255 (S2 - S*), den = a + b - 2c, 16 |a - b|, 100 S* and (100 - U) S2
+//   confidence division (8 quotient bits over DivStages stages) from E2; E3: 16 |a - b| + den and
+//   the uniqueness compare, subpixel division (4 bits over DivStages - 1 stages) from E3, so both
+//   end together
 //   output register: the word.
 // Latency: 1 + 2 TreeStages + 1 + 2 + DivStages + 1 cycles (TreeStages = ceil(log2 D / TreeLevels)).
 // S and the position wait in shift-register delay lines (csgm_delay).
@@ -20,8 +21,8 @@ module csgm_wta #(
   parameter int DispIdxW   = csgm_params_pkg::DispIdxW,
   parameter int DispCountW = csgm_params_pkg::DispCountW,
   parameter int XW         = csgm_params_pkg::XW,
-  parameter int TreeLevels = 2,   // comparator levels of an argmin tree between registers
-  parameter int DivStages  = 4    // register stages of the confidence division (>= 2)
+  parameter int TreeLevels = 1,   // comparator levels of an argmin tree between registers
+  parameter int DivStages  = 8    // register stages of the confidence division (>= 2)
 ) (
   input  logic                        clk_i,
   input  logic                        rst_ni,
@@ -71,20 +72,26 @@ module csgm_wta #(
   end
 
   // ---- argmin over the active lanes ----------------------------------------------------------
-  logic [MaxDisp-1:0]          act;
+  // the runtime values enter through registers loaded with the beat they first apply to (they are
+  // constant while a frame is in flight), so no path starts at a configuration input
+  logic [MaxDisp-1:0]          act_q;
+  logic [6:0]                  keep_q;   // 100 - U
   logic [MaxDisp*DispIdxW-1:0] lane_idx;
-  always_comb begin
-    for (int i = 0; i < MaxDisp; i++) begin
-      act[i] = 32'(i) < 32'(num_disp_i);
-      lane_idx[i*DispIdxW +: DispIdxW] = DispIdxW'(i);
+  always_ff @(posedge clk_i) begin
+    if (ce && in_valid_i) begin
+      for (int i = 0; i < MaxDisp; i++) act_q[i] <= 32'(i) < 32'(num_disp_i);
+      keep_q <= 7'd100 - uniqueness_i;
     end
+  end
+  for (genvar i = 0; i < MaxDisp; i++) begin : g_lane_idx
+    assign lane_idx[i*DispIdxW +: DispIdxW] = DispIdxW'(i);
   end
   logic                va_v, va_any;
   logic [A-1:0]        va_best;
   logic [DispIdxW-1:0] va_bd;
   logic [SW+PW-1:0]    va_pay;
   csgm_argmin #(.N(MaxDisp), .W(A), .IdxW(DispIdxW), .LevelsPerStage(TreeLevels), .PayW(SW + PW)) u_best (
-    .clk_i, .rst_ni, .ce_i(ce), .valid_i(v0_q), .val_i(s0_q), .idx_i(lane_idx), .en_i(act),
+    .clk_i, .rst_ni, .ce_i(ce), .valid_i(v0_q), .val_i(s0_q), .idx_i(lane_idx), .en_i(act_q),
     .pay_i({s0_q, p0_q}), .valid_o(va_v), .min_o(va_best), .idx_o(va_bd), .any_o(va_any), .pay_o(va_pay)
   );
   logic unused_any;
@@ -105,7 +112,7 @@ module csgm_wta #(
     s_pad = '0;
     s_pad[SW-1:0] = va_s;
     for (int i = 0; i < MaxDisp; i++) begin
-      far[i] = act[i] && (32'(i) + 1 < 32'(va_bd) || 32'(i) > 32'(va_bd) + 1);
+      far[i] = act_q[i] && (32'(i) + 1 < 32'(va_bd) || 32'(i) > 32'(va_bd) + 1);
     end
     // neighbours of the winner (used only when 1 <= d* <= D-2); 0 outside the lanes
     sa = (va_bd == '0) ? '0 : s_pad[32'(bd_m1)*A +: A];
@@ -158,11 +165,9 @@ module csgm_wta #(
   logic                v1_q, nb1_q, sec_ok1_q, a_gt_b1_q;
   logic [A-1:0]        gap1_q, best1_q, sec1_q, diff1_q;
   logic [A:0]          sab1_q;
-  logic [A+7:0]        lhs1_q, rhs1_q;
+  logic [A+7:0]        lhs1_q, lhs1b_q, rhs01_q, rhs23_q, rhs45_q, rhs6_q;
   logic [DispIdxW-1:0] bd1_q;
   logic [PW-1:0]       p1_q;
-  logic [6:0]          keep;
-  assign keep = 7'd100 - uniqueness_i;
   always_ff @(posedge clk_i) begin
     if (!rst_ni) v1_q <= 1'b0;
     else if (ce) v1_q <= vb_v;
@@ -176,8 +181,14 @@ module csgm_wta #(
       sab1_q    <= (A+1)'(nba) + (A+1)'(nbb);
       a_gt_b1_q <= nba > nbb;
       diff1_q   <= (nba > nbb) ? nba - nbb : nbb - nba;
-      lhs1_q    <= (A+8)'(best) * (A+8)'(100);
-      rhs1_q    <= (A+8)'(sec) * (A+8)'(keep);
+      // 100 S* and (100 - U) S2 as shift-and-add (a DSP's input-to-output time is above the
+      // stage target on the xc7 model): partial sums here, the totals in E2, the compare in E3
+      lhs1_q    <= ((A+8)'(best) << 6) + ((A+8)'(best) << 5);
+      lhs1b_q   <= (A+8)'(best) << 2;
+      rhs01_q   <= (keep_q[0] ? (A+8)'(sec) : '0) + (keep_q[1] ? (A+8)'(sec) << 1 : '0);
+      rhs23_q   <= (keep_q[2] ? (A+8)'(sec) << 2 : '0) + (keep_q[3] ? (A+8)'(sec) << 3 : '0);
+      rhs45_q   <= (keep_q[4] ? (A+8)'(sec) << 4 : '0) + (keep_q[5] ? (A+8)'(sec) << 5 : '0);
+      rhs6_q    <= keep_q[6] ? (A+8)'(sec) << 6 : '0;
       nb1_q     <= has_nb_b;
       bd1_q     <= bd;
       p1_q      <= pb;
@@ -185,7 +196,8 @@ module csgm_wta #(
   end
 
   // ---- E2 ------------------------------------------------------------------------------------
-  logic                v2_q, nb2_q, sec_ok2_q, sec_zero2_q, unique2_q, a_gt_b2_q;
+  logic                v2_q, nb2_q, sec_ok2_q, sec_zero2_q, a_gt_b2_q;
+  logic [A+7:0]        lhs2_q, rhs2_q;
   logic [CN-1:0]       cnum2_q;
   logic [A-1:0]        sec2_q;
   logic [SN-1:0]       den2_q, d16_2_q;
@@ -204,7 +216,8 @@ module csgm_wta #(
       den2_q      <= SN'(sab1_q) - (SN'(best1_q) << 1);                 // a + b - 2c
       d16_2_q     <= SN'(diff1_q) << 4;
       a_gt_b2_q   <= a_gt_b1_q;
-      unique2_q   <= uniqueness_i == '0 || !sec_ok1_q || lhs1_q <= rhs1_q;
+      lhs2_q      <= lhs1_q + lhs1b_q;
+      rhs2_q      <= (rhs01_q + rhs23_q) + (rhs45_q + rhs6_q);
       nb2_q       <= nb1_q;
       bd2_q       <= bd1_q;
       p2_q        <= p1_q;
@@ -212,18 +225,18 @@ module csgm_wta #(
   end
 
   // confidence: (255 * (S2 - S*)) / S2, quotient 0..255
-  localparam int CPW = 3 + DispIdxW + 1 + 1 + PW;
+  localparam int CPW = 2 + DispIdxW + 1 + 1 + PW;
   logic                vc_v;
   logic [7:0]          cq;
   logic [CPW-1:0]      vc_pay;
   csgm_divider #(.NumW(CN), .DenW(A), .QuotW(8), .Shift(0), .Stages(DivStages), .PayW(CPW)) u_conf (
     .clk_i, .rst_ni, .ce_i(ce), .valid_i(v2_q), .num_i(cnum2_q), .den_i(sec2_q),
-    .pay_i({sec_ok2_q, sec_zero2_q, unique2_q, bd2_q, nb2_q, subpixel_i, p2_q}),
+    .pay_i({sec_ok2_q, sec_zero2_q, bd2_q, nb2_q, subpixel_i, p2_q}),
     .valid_o(vc_v), .quot_o(cq), .pay_o(vc_pay)
   );
 
   // ---- E3 and the subpixel division: q = (16 |a - b| + den) / (2 den), 0..8 ------------------
-  logic          v3_q, den_nz3_q, a_gt_b3_q;
+  logic          v3_q, den_nz3_q, a_gt_b3_q, unique3_q;
   logic [SN-1:0] snum3_q, den3_q;
   always_ff @(posedge clk_i) begin
     if (!rst_ni) v3_q <= 1'b0;
@@ -235,24 +248,26 @@ module csgm_wta #(
       den3_q    <= den2_q;
       den_nz3_q <= den2_q != '0;
       a_gt_b3_q <= a_gt_b2_q;
+      // uniqueness: invalid iff S2 exists and 100 S* > (100 - U) S2
+      unique3_q <= uniqueness_i == '0 || !sec_ok2_q || lhs2_q <= rhs2_q;
     end
   end
   logic       vs_v;
   logic [3:0] sq;
-  logic [1:0] vs_pay;
-  csgm_divider #(.NumW(SN), .DenW(SN), .QuotW(4), .Shift(1), .Stages(DivStages - 1), .PayW(2)) u_sub (
+  logic [2:0] vs_pay;
+  csgm_divider #(.NumW(SN), .DenW(SN), .QuotW(4), .Shift(1), .Stages(DivStages - 1), .PayW(3)) u_sub (
     .clk_i, .rst_ni, .ce_i(ce), .valid_i(v3_q), .num_i(snum3_q), .den_i(den3_q),
-    .pay_i({den_nz3_q, a_gt_b3_q}), .valid_o(vs_v), .quot_o(sq), .pay_o(vs_pay)
+    .pay_i({den_nz3_q, a_gt_b3_q, unique3_q}), .valid_o(vs_v), .quot_o(sq), .pay_o(vs_pay)
   );
   logic unused_vs;
   assign unused_vs = vs_v;   // the same beat as vc_v
 
   // ---- the word and the output register ------------------------------------------------------
-  logic                c_sec_ok, c_sec_zero, c_unique, c_nb, c_subpixel, s_den_nz, s_a_gt_b;
+  logic                c_sec_ok, c_sec_zero, c_nb, c_subpixel, s_den_nz, s_a_gt_b, s_unique;
   logic [DispIdxW-1:0] c_bd;
   logic [PW-1:0]       c_p;
-  assign {c_sec_ok, c_sec_zero, c_unique, c_bd, c_nb, c_subpixel, c_p} = vc_pay;
-  assign {s_den_nz, s_a_gt_b} = vs_pay;
+  assign {c_sec_ok, c_sec_zero, c_bd, c_nb, c_subpixel, c_p} = vc_pay;
+  assign {s_den_nz, s_a_gt_b, s_unique} = vs_pay;
   logic [15:0] word;
   logic [7:0]  conf;
   always_comb begin
@@ -260,7 +275,7 @@ module csgm_wta #(
     if (c_subpixel && c_nb && s_den_nz) begin
       word = s_a_gt_b ? word + 16'(sq) : word - 16'(sq);
     end
-    if (!c_unique) word = 16'hFFFF;
+    if (!s_unique) word = 16'hFFFF;
     conf = !c_sec_ok ? 8'd255 : (c_sec_zero ? 8'd0 : cq);
   end
 
