@@ -94,8 +94,9 @@ module csgm_top #(
   logic       tbl_busy, build_q, cfg_fire, cfg_ok;
   logic [3:0] inflight_q, inflight_d;
   logic       framer_idle;
+  logic       offer_q;   // the first pixel of a frame is offered to the census: it stays until taken
 
-  assign cfg_ready_o = framer_idle && inflight_q == '0 && !tbl_busy && !build_q;
+  assign cfg_ready_o = framer_idle && !offer_q && inflight_q == '0 && !tbl_busy && !build_q;
   assign cfg_fire    = cfg_valid_i && cfg_ready_o;
   assign cfg_ok =
       32'(cfg_width_i) >= 32'(csgm_params_pkg::Min_width) && 32'(cfg_width_i) <= 32'(MaxWidth) &&
@@ -158,7 +159,9 @@ module csgm_top #(
   logic          start_ok, sof_fire;
   logic          last_x, last_y;
 
-  assign start_ok    = !cfg_valid_i && !tbl_busy && !build_q;
+  // a pending cfg_valid stops a new frame, but not one whose first pixel is already offered
+  // (valid is never withdrawn before the handshake)
+  assign start_ok    = (!cfg_valid_i && !tbl_busy && !build_q) || offer_q;
   assign framer_idle = fr_q == FrIdle;
   assign last_x      = fx_q == r_width_q - XW'(1);
   assign last_y      = fy_q == r_height_q - YW'(1);
@@ -253,7 +256,9 @@ module csgm_top #(
       fx_q        <= '0;
       fy_q        <= '0;
       drop_done_q <= 1'b0;
+      offer_q     <= 1'b0;
     end else begin
+      offer_q     <= fr_q == FrIdle && c_valid && !c_ready;
       fr_q        <= fr_d;
       fx_q        <= fx_d;
       fy_q        <= fy_d;
@@ -403,5 +408,9 @@ module csgm_top #(
     .clk_i, .rst_ni, .valid_i(m_axis_tvalid), .ready_i(m_axis_tready),
     .data_i({m_axis_tdata, m_axis_tuser, m_axis_tlast})
   );
+`endif
+`ifdef FORMAL
+  // properties of the framer, proved by testbench/formal (docs/formal.md)
+`include "csgm_top_framer_props.svh"
 `endif
 endmodule

@@ -1,0 +1,100 @@
+// Formal wrapper of the output stage (csgm_median, which drives m_axis of csgm_top) for the BMC of
+// testbench/formal/run_formal.py (job `out_stage`, docs/formal.md).  Parameters are overridden to
+// a small frame buffer (MaxWidth, MaxHeight); every input is free except the assumptions A_*.
+`include "fv_macros.svh"
+
+module fv_out_stage #(
+  parameter int MaxWidth = 8,
+  parameter int MaxHeight = 8,
+  parameter int XW = 4,
+  parameter int YW = 4,
+  parameter int MinSize = csgm_params_pkg::Min_width
+) (
+  input  logic          clk_i,
+  input  logic          rst_ni,
+  input  logic [XW-1:0] width_i,
+  input  logic [YW-1:0] height_i,
+  input  logic          median_i,
+  input  logic          in_valid_i,
+  input  logic [15:0]   in_word_i,
+  input  logic [23:0]   in_pay_i,
+  input  logic          in_sof_i,
+  input  logic          out_ready_i
+);
+  logic        in_ready, out_valid;
+  logic [15:0] out_word;
+  logic [23:0] out_pay;
+  logic [3:0]  out_flags;
+  csgm_median #(.MaxWidth(MaxWidth), .XW(XW), .YW(YW), .PayW(24)) dut (
+    .clk_i, .rst_ni, .width_i, .height_i, .median_i,
+    .in_valid_i, .in_ready_o(in_ready), .in_word_i, .in_pay_i, .in_sof_i,
+    .out_valid_o(out_valid), .out_ready_i, .out_word_o(out_word), .out_pay_o(out_pay),
+    .out_flags_o(out_flags)
+  );
+
+  reg fv_pv = 1'b0;
+  reg fv_rst_was;
+  always @(posedge clk_i) begin
+    fv_pv      <= 1'b1;
+    fv_rst_was <= rst_ni;
+  end
+  wire fv_run = fv_pv && fv_rst_was && rst_ni;
+
+  // A_reset: the proof starts in reset
+  always @(*) if (!fv_pv) A_reset: assume (!rst_ni);
+  // A_size: the runtime frame size is in range and changes only in reset (csgm_top changes it
+  // only with an empty pipeline; P_cfg_only_idle of the framer job)
+  always @(*) A_size: assume (32'(width_i) >= MinSize && 32'(width_i) <= MaxWidth &&
+                              32'(height_i) >= MinSize && 32'(height_i) <= MaxHeight);
+  always @(posedge clk_i) if (fv_pv && rst_ni) A_size_stable: assume ($stable(width_i) && $stable(height_i) && $stable(median_i));
+
+  wire in_fire  = in_valid_i && in_ready;
+  wire out_fire = out_valid && out_ready_i;
+  // observer: beats in and out since reset, and the output position
+  reg [7:0]    n_in, n_out;
+  reg [XW-1:0] ox;
+  reg [YW-1:0] oy;
+  wire o_eol = ox == width_i - XW'(1);
+  wire o_eof = o_eol && oy == height_i - YW'(1);
+  always @(posedge clk_i) begin
+    if (!rst_ni) begin
+      n_in <= '0; n_out <= '0; ox <= '0; oy <= '0;
+    end else begin
+      if (in_fire) n_in <= n_in + 8'd1;
+      if (out_fire) begin
+        n_out <= n_out + 8'd1;
+        ox    <= o_eol ? '0 : ox + XW'(1);
+        if (o_eol) oy <= o_eof ? '0 : oy + YW'(1);
+      end
+    end
+  end
+
+  always @(posedge clk_i) begin
+    if (fv_run) begin
+      // P_out_hold: m_axis rule: valid, data and sideband held while valid and not ready
+      if ($past(out_valid && !out_ready_i))
+        P_out_hold: assert (out_valid && $stable(out_word) && $stable(out_pay) && $stable(out_flags));
+    end
+    if (fv_pv && rst_ni) begin
+      // P_no_beat_without_input: no output beat (nor one on offer) that an accepted input beat
+      // does not account for: beats out never catch up with beats in
+      if (out_valid) P_no_beat_without_input: assert (n_out < n_in);
+      P_out_le_in: assert (n_out <= n_in);
+      // P_out_framing: frames leave with sof on the first beat, eol/eof where the size says
+      if (out_valid)
+        P_out_framing: assert (out_flags[csgm_pkg::FlagSof] == (ox == '0 && oy == '0) &&
+                               out_flags[csgm_pkg::FlagSol] == (ox == '0) &&
+                               out_flags[csgm_pkg::FlagEol] == o_eol &&
+                               out_flags[csgm_pkg::FlagEof] == o_eof);
+    end
+    if (fv_pv && !fv_rst_was) P_out_reset: assert (!out_valid);
+  end
+
+  // covers: a whole frame out, and a beat held under backpressure
+  always @(posedge clk_i) begin
+    if (fv_run) begin
+      `FV_COVER(C_frame_out, out_fire && out_flags[csgm_pkg::FlagEof])
+      `FV_COVER(C_held, $past(out_valid && !out_ready_i) && out_fire)
+    end
+  end
+endmodule
