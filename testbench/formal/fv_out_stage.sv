@@ -8,7 +8,8 @@ module fv_out_stage #(
   parameter int MaxHeight = 8,
   parameter int XW = 4,
   parameter int YW = 4,
-  parameter int MinSize = csgm_params_pkg::Min_width
+  parameter int MinSize = csgm_params_pkg::Min_width,
+  parameter int PayW = 2   // the payload (24 bits in csgm_top) only travels along: 2 bits keep the BMC fast
 ) (
   input  logic          clk_i,
   input  logic          rst_ni,
@@ -17,15 +18,15 @@ module fv_out_stage #(
   input  logic          median_i,
   input  logic          in_valid_i,
   input  logic [15:0]   in_word_i,
-  input  logic [23:0]   in_pay_i,
+  input  logic [PayW-1:0] in_pay_i,
   input  logic          in_sof_i,
   input  logic          out_ready_i
 );
   logic        in_ready, out_valid;
   logic [15:0] out_word;
-  logic [23:0] out_pay;
+  logic [PayW-1:0] out_pay;
   logic [3:0]  out_flags;
-  csgm_median #(.MaxWidth(MaxWidth), .XW(XW), .YW(YW), .PayW(24)) dut (
+  csgm_median #(.MaxWidth(MaxWidth), .XW(XW), .YW(YW), .PayW(PayW)) dut (
     .clk_i, .rst_ni, .width_i, .height_i, .median_i,
     .in_valid_i, .in_ready_o(in_ready), .in_word_i, .in_pay_i, .in_sof_i,
     .out_valid_o(out_valid), .out_ready_i, .out_word_o(out_word), .out_pay_o(out_pay),
@@ -50,19 +51,20 @@ module fv_out_stage #(
 
   wire in_fire  = in_valid_i && in_ready;
   wire out_fire = out_valid && out_ready_i;
-  // observer: beats in and out since reset, and the output position
-  reg [7:0]    n_in, n_out;
+  // observer: beats taken in minus beats sent out since reset (one up/down counter: far easier
+  // for the BMC than two counters), and the output position
+  reg [7:0]    n_held;
   reg [XW-1:0] ox;
   reg [YW-1:0] oy;
   wire o_eol = ox == width_i - XW'(1);
   wire o_eof = o_eol && oy == height_i - YW'(1);
   always @(posedge clk_i) begin
     if (!rst_ni) begin
-      n_in <= '0; n_out <= '0; ox <= '0; oy <= '0;
+      n_held <= '0; ox <= '0; oy <= '0;
     end else begin
-      if (in_fire) n_in <= n_in + 8'd1;
+      if (in_fire && !out_fire) n_held <= n_held + 8'd1;
+      if (!in_fire && out_fire) n_held <= n_held - 8'd1;
       if (out_fire) begin
-        n_out <= n_out + 8'd1;
         ox    <= o_eol ? '0 : ox + XW'(1);
         if (o_eol) oy <= o_eof ? '0 : oy + YW'(1);
       end
@@ -78,8 +80,9 @@ module fv_out_stage #(
     if (fv_pv && rst_ni) begin
       // P_no_beat_without_input: no output beat (nor one on offer) that an accepted input beat
       // does not account for: beats out never catch up with beats in
-      if (out_valid) P_no_beat_without_input: assert (n_out < n_in);
-      P_out_le_in: assert (n_out <= n_in);
+      if (out_valid) P_no_beat_without_input: assert (n_held != 8'd0);
+      // P_out_le_in: never more beats out than in (the difference would wrap past 255)
+      P_out_le_in: assert (n_held <= 8'd128);
       // P_out_framing: frames leave with sof on the first beat, eol/eof where the size says
       if (out_valid)
         P_out_framing: assert (out_flags[csgm_pkg::FlagSof] == (ox == '0 && oy == '0) &&
