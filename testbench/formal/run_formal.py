@@ -22,7 +22,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-RTL = os.path.join(ROOT, "rtl")
+RTL = os.environ.get("FV_RTL_DIR", os.path.join(ROOT, "rtl"))
 SKIP = 77
 
 CUT_STAGES = ["u_census", "u_cost", "u_aggregate", "u_wta", "u_lr_check", "u_reorder", "u_fill",
