@@ -9,11 +9,11 @@ set(_fv ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_formal.py
 add_test(NAME Formal.framer COMMAND ${_fv} --jobs framer --out ${CMAKE_CURRENT_BINARY_DIR}/framer)
 # the framer's mutations: 17 mutants, each property killed at least once, a few minutes
 add_test(NAME Formal.framer.selftest
-         COMMAND ${_fv} --jobs framer --no-covers --selftest --out ${CMAKE_CURRENT_BINARY_DIR}/framer_st)
+         COMMAND ${_fv} --jobs framer --no-covers --selftest --timeout 300 --out ${CMAKE_CURRENT_BINARY_DIR}/framer_st)
 # the output stage (csgm_median): 5 properties and 2 covers, about 3 minutes
 add_test(NAME Formal.out_stage COMMAND ${_fv} --jobs out_stage --out ${CMAKE_CURRENT_BINARY_DIR}/out_stage)
 add_test(NAME Formal.out_stage.selftest
-         COMMAND ${_fv} --jobs out_stage --no-covers --selftest --out ${CMAKE_CURRENT_BINARY_DIR}/out_stage_st)
+         COMMAND ${_fv} --jobs out_stage --no-covers --selftest --timeout 300 --out ${CMAKE_CURRENT_BINARY_DIR}/out_stage_st)
 set_tests_properties(Formal.framer PROPERTIES LABELS "formal;rtl" TIMEOUT 600 SKIP_RETURN_CODE 77)
 set_tests_properties(Formal.framer.selftest Formal.out_stage Formal.out_stage.selftest
                      PROPERTIES LABELS "formal;rtl;full" TIMEOUT 1800 SKIP_RETURN_CODE 77)
