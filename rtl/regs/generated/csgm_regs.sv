@@ -646,9 +646,6 @@ module csgm_regs (
         end else if(hwif_in.IRQ_STATUS.done.hwset) begin // HW Set
             next_c = '1;
             load_next_c = '1;
-        end else begin // HW Write
-            next_c = hwif_in.IRQ_STATUS.done.next;
-            load_next_c = '1;
         end
         field_combo.IRQ_STATUS.done.next = next_c;
         field_combo.IRQ_STATUS.done.load_next = load_next_c;
@@ -662,6 +659,7 @@ module csgm_regs (
             end
         end
     end
+    assign hwif_out.IRQ_STATUS.done.value = field_storage.IRQ_STATUS.done.value;
     // Field: csgm_regs.IRQ_STATUS.error
     always_comb begin
         logic [0:0] next_c;
@@ -673,9 +671,6 @@ module csgm_regs (
             load_next_c = '1;
         end else if(hwif_in.IRQ_STATUS.error.hwset) begin // HW Set
             next_c = '1;
-            load_next_c = '1;
-        end else begin // HW Write
-            next_c = hwif_in.IRQ_STATUS.error.next;
             load_next_c = '1;
         end
         field_combo.IRQ_STATUS.error.next = next_c;
@@ -690,6 +685,7 @@ module csgm_regs (
             end
         end
     end
+    assign hwif_out.IRQ_STATUS.error.value = field_storage.IRQ_STATUS.error.value;
     // Field: csgm_regs.IRQ_ENABLE.done
     always_comb begin
         logic [0:0] next_c;

@@ -132,12 +132,10 @@ package csgm_regs_pkg;
     } csgm_regs__STATUS__in_t;
 
     typedef struct packed {
-        logic next;
         logic hwset;
     } csgm_regs__IRQ_STATUS__done__in_t;
 
     typedef struct packed {
-        logic next;
         logic hwset;
     } csgm_regs__IRQ_STATUS__error__in_t;
 
@@ -205,6 +203,19 @@ package csgm_regs_pkg;
         csgm_regs__CTRL__soft_reset__out_t soft_reset;
         csgm_regs__CTRL__clear_errors__out_t clear_errors;
     } csgm_regs__CTRL__out_t;
+
+    typedef struct packed {
+        logic value;
+    } csgm_regs__IRQ_STATUS__done__out_t;
+
+    typedef struct packed {
+        logic value;
+    } csgm_regs__IRQ_STATUS__error__out_t;
+
+    typedef struct packed {
+        csgm_regs__IRQ_STATUS__done__out_t done;
+        csgm_regs__IRQ_STATUS__error__out_t error;
+    } csgm_regs__IRQ_STATUS__out_t;
 
     typedef struct packed {
         logic value;
@@ -305,6 +316,7 @@ package csgm_regs_pkg;
 
     typedef struct packed {
         csgm_regs__CTRL__out_t CTRL;
+        csgm_regs__IRQ_STATUS__out_t IRQ_STATUS;
         csgm_regs__IRQ_ENABLE__out_t IRQ_ENABLE;
         csgm_regs__WIDTH__out_t WIDTH;
         csgm_regs__HEIGHT__out_t HEIGHT;
