@@ -1,0 +1,117 @@
+// csgm_axi_top under test: the AXI4-Lite master model, the AXI4-Stream source and sink of the RTL
+// tests (random idle cycles / backpressure), the interrupt line watched, and the C driver
+// (sw/csgm_driver.c) bound to the master through its register-access functions.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "axil_master.hpp"
+#include "csgm_driver.h"
+#include "top_runner.hpp"
+
+namespace csgm::rtl {
+
+template <class Top>
+class AxiRunner {
+ public:
+  AxiRunner(uint64_t seed, const Stalls& stalls, double axil_wait)
+      : drv(trace_file_from_env()),
+        axil(drv, seed + 7, axil_wait),
+        src([this](bool v, const AxisIn& b) { put(v, b); }, [this] { return drv->s_axis_tready != 0; }, seed,
+            stalls.idle),
+        sink([this](bool r) { drv->m_axis_tready = r; }, [this](AxisOut& o) { return get(o); }, seed + 1,
+             stalls.backpressure) {
+    drv.on_drive([this] {
+      src.drive();
+      sink.drive();
+    });
+    drv.on_sample([this] {
+      if (drv->s_axis_tvalid && drv->s_axis_tready && drv->s_axis_tuser) sof_cycles.push_back(drv.cycles());
+      if (drv->s_axis_tvalid && drv->s_axis_tuser && !drv->s_axis_tready) ++sof_held_cycles;
+      src.sample();
+      sink.sample();
+      if (drv->irq_o && !irq_prev_) ++irq_edges;
+      irq_prev_ = drv->irq_o != 0;
+    });
+    drv->s_axis_tvalid = 0;
+    drv->m_axis_tready = 0;
+  }
+
+  void reset() {
+    drv.reset();
+    axil_bad_resp = 0;
+  }
+  /// csgm_init through the master; the driver is then ready for the tests.
+  int init() { return csgm_init(&dev, &AxiRunner::rd, &AxiRunner::wr, this); }
+
+  void push(const std::vector<AxisIn>& beats) {
+    for (const auto& b : beats) src.push(b);
+  }
+  void tick(int n) {
+    for (int i = 0; i < n; ++i) drv.tick();
+  }
+  uint32_t read(uint32_t off) { return rd(this, off); }
+  void write(uint32_t off, uint32_t v) { wr(this, off, v); }
+
+  const std::vector<AxisOut>& out() const { return sink.received; }
+
+  Driver<Top> drv;
+  AxilMaster<Top> axil;
+  StreamSource<AxisIn> src;
+  StreamSink<AxisOut> sink;
+  csgm_dev dev{};
+  std::vector<uint64_t> sof_cycles;  // cycle of every accepted start-of-frame beat
+  uint64_t sof_held_cycles = 0;      // cycles a start-of-frame beat waited (tready low)
+  uint64_t irq_edges = 0;            // rising edges of irq_o
+  uint64_t axil_bad_resp = 0;        // responses other than OKAY to the driver's accesses
+
+ private:
+  static uint32_t rd(void* ctx, uint32_t off) {
+    auto* r = static_cast<AxiRunner*>(ctx);
+    int resp = 0;
+    const uint32_t v = r->axil.read(off, &resp);
+    if (resp != 0) ++r->axil_bad_resp;
+    return v;
+  }
+  static void wr(void* ctx, uint32_t off, uint32_t v) {
+    auto* r = static_cast<AxiRunner*>(ctx);
+    if (r->axil.write(off, v) != 0) ++r->axil_bad_resp;
+  }
+  void put(bool v, const AxisIn& b) {
+    drv->s_axis_tvalid = v;
+    drv->s_axis_tdata = static_cast<uint16_t>(b.left | (b.right << 8));
+    drv->s_axis_tuser = b.sof;
+    drv->s_axis_tlast = b.eol;
+  }
+  bool get(AxisOut& o) {
+    o.disp = drv->m_axis_tdata;
+    o.sof = drv->m_axis_tuser & 1;
+    o.unfilled = static_cast<uint16_t>((drv->m_axis_tuser >> 1) & 0xFFFF);
+    o.conf = static_cast<uint8_t>((drv->m_axis_tuser >> 17) & 0xFF);
+    o.eol = drv->m_axis_tlast;
+    o.cycle = drv.cycles();
+    return drv->m_axis_tvalid != 0;
+  }
+  bool irq_prev_ = false;
+};
+
+/// The driver's configuration from the model's runtime values.
+inline csgm_config to_driver(const csgm::Runtime& rt) {
+  csgm_config c{};
+  c.width = static_cast<uint32_t>(rt.width);
+  c.height = static_cast<uint32_t>(rt.height);
+  c.num_disp = static_cast<uint32_t>(rt.num_disp);
+  c.p1 = static_cast<uint32_t>(rt.p1);
+  c.p2 = static_cast<uint32_t>(rt.p2);
+  c.uniqueness = static_cast<uint32_t>(rt.uniqueness);
+  c.lr_tol = static_cast<uint32_t>(rt.lr_tol);
+  c.p2_adaptive = rt.p2_adaptive;
+  c.lr_check = rt.lr_check;
+  c.subpixel = rt.subpixel;
+  c.median = rt.median;
+  c.fill = rt.fill;
+  return c;
+}
+
+}  // namespace csgm::rtl
