@@ -41,9 +41,10 @@ SMALL_TARGETS="test_census_rtl test_cost_rtl test_sgm_path_rtl test_aggregate_rt
 
 rtl_configure() {
   local cfgs=$1
+  mkdir -p "$RTL_BUILD"
   nice -n 10 cmake -S "$ROOT" -B "$RTL_BUILD" -DCMAKE_BUILD_TYPE=Release "${LAUNCHER[@]}" -DCSGM_RTL_COVERAGE=ON \
-    -DCSGM_RTL_CONFIGS="$cfgs" -DCSGM_MODEL_CONFIGS="small;default" >"$RTL_BUILD.configure.log" 2>&1 ||
-    { tail -30 "$RTL_BUILD.configure.log"; echo "coverage: configure of $RTL_BUILD failed" >&2; exit 1; }
+    -DCSGM_RTL_CONFIGS="$cfgs" -DCSGM_MODEL_CONFIGS="small;default" >"$RTL_BUILD/coverage-configure.log" 2>&1 ||
+    { tail -30 "$RTL_BUILD/coverage-configure.log"; echo "coverage: configure of $RTL_BUILD failed" >&2; exit 1; }
 }
 
 # the per-module summary of Verilator coverage files: lines and toggles, merged over instances
@@ -147,8 +148,8 @@ rtl_run() {
   echo "coverage: building $targets (nice, -j$JOBS) ..."
   local t0=$SECONDS
   # shellcheck disable=SC2086
-  nice -n 10 cmake --build "$RTL_BUILD" -j"$JOBS" --target $targets >"$RTL_BUILD.build_$cfg.log" 2>&1 ||
-    { tail -30 "$RTL_BUILD.build_$cfg.log"; echo "coverage: build failed" >&2; exit 1; }
+  nice -n 10 cmake --build "$RTL_BUILD" -j"$JOBS" --target $targets >"$RTL_BUILD/coverage-build-$cfg.log" 2>&1 ||
+    { tail -30 "$RTL_BUILD/coverage-build-$cfg.log"; echo "coverage: build failed" >&2; exit 1; }
   local tb=$((SECONDS - t0))
   rm -rf "$dir"
   mkdir -p "$dir"
@@ -178,20 +179,21 @@ if [ "$WHAT" = cpp ] || [ "$WHAT" = all ]; then
   # the model engines of the configurations the per-stage tests use (small, the t_* variants of
   # every structural option) and the three production ones; the s*/c*/r_* evaluation variants add
   # build time and no code path the t_* ones lack
+  mkdir -p "$CPP_BUILD"
   CPP_CONFIGS="small;default;d128;p4;t_full;t_p4;t_ovl;t_odd;t_s2;t_s3o3;t_c7;t_c97;t_cs;t_chk;t_c3;t_sad"
   nice -n 10 cmake -S "$ROOT" -B "$CPP_BUILD" -DCMAKE_BUILD_TYPE=Debug "${LAUNCHER[@]}" -DCSGM_BUILD_RTL=OFF \
     -DCSGM_MODEL_CONFIGS="$CPP_CONFIGS" \
-    -DCMAKE_CXX_FLAGS="--coverage -O1" -DCMAKE_EXE_LINKER_FLAGS=--coverage >"$CPP_BUILD.configure.log" 2>&1 ||
-    { tail -30 "$CPP_BUILD.configure.log"; echo "coverage: configure of $CPP_BUILD failed" >&2; exit 1; }
+    -DCMAKE_CXX_FLAGS="--coverage -O1" -DCMAKE_EXE_LINKER_FLAGS=--coverage >"$CPP_BUILD/coverage-configure.log" 2>&1 ||
+    { tail -30 "$CPP_BUILD/coverage-configure.log"; echo "coverage: configure of $CPP_BUILD failed" >&2; exit 1; }
   t0=$SECONDS
   nice -n 10 cmake --build "$CPP_BUILD" -j"$JOBS" --target csgm csgm_fault csgm_cli_tests csgm_model_tests \
     csgm_fuzz_replay_config csgm_fuzz_replay_model \
-    >"$CPP_BUILD.build.log" 2>&1 || { tail -30 "$CPP_BUILD.build.log"; echo "coverage: build failed" >&2; exit 1; }
+    >"$CPP_BUILD/coverage-build.log" 2>&1 || { tail -30 "$CPP_BUILD/coverage-build.log"; echo "coverage: build failed" >&2; exit 1; }
   tb=$((SECONDS - t0))
   find "$CPP_BUILD" -name '*.gcda' -delete
   t0=$SECONDS
-  (cd "$CPP_BUILD" && nice -n 10 ctest --output-on-failure -L "model|cli" -LE full) >"$CPP_BUILD.ctest.log" 2>&1 ||
-    { tail -30 "$CPP_BUILD.ctest.log"; echo "coverage: tests failed (see $CPP_BUILD.ctest.log)" >&2; exit 1; }
+  (cd "$CPP_BUILD" && nice -n 10 ctest --output-on-failure -L "model|cli" -LE full) >"$CPP_BUILD/coverage-ctest.log" 2>&1 ||
+    { tail -30 "$CPP_BUILD/coverage-ctest.log"; echo "coverage: tests failed (see $CPP_BUILD/coverage-ctest.log)" >&2; exit 1; }
   tt=$((SECONDS - t0))
   # lcov per object folder: ccache (CCACHE_BASEDIR) makes the compiler record source paths relative
   # to the folder the compiler ran in (the part before /CMakeFiles/), which gcovr cannot resolve
