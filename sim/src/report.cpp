@@ -37,7 +37,7 @@ void progress(const std::string& msg) {
 void note_verification_summary(const std::string& kind, long failed, long pairs, long words) {
   std::lock_guard<std::mutex> lock(g_msg_mutex);
   std::cerr << "csgm: verification failed: engine '" << kind << "' differs from the model or reported core errors on "
-            << failed << " of " << pairs << " pairs (" << words << " words differ)" << std::endl;
+            << failed << " of " << pairs << " pairs (" << words << (words == 1 ? " word differs)" : " words differ)") << std::endl;
 }
 
 std::vector<std::pair<std::string, std::string>> name_masks(const std::vector<std::string>& files) {

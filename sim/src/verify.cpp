@@ -71,7 +71,8 @@ std::vector<std::string> verification_messages(const Verification& v, const std:
   const std::string where = pair.empty() ? "" : " on pair '" + pair + "'";
   if (v.mismatches != 0) {
     std::ostringstream os;
-    os << "engine '" << v.engine << "' differs from the model" << where << ": " << v.mismatches << " words on "
+    os << "engine '" << v.engine << "' differs from the model" << where << ": " << v.mismatches
+       << (v.mismatches == 1 ? " word on " : " words on ")
        << v.pixels_differing << " of " << v.pixels << " pixels (final " << v.per_output[0] << ", unfilled "
        << v.per_output[1] << ", confidence " << v.per_output[2] << ")";
     out.push_back(os.str());

@@ -102,7 +102,7 @@ TEST_F(CliVerify, FlippedBitFailsRunWithThePixelAndBothValues) {
                               std::to_string(c.bit);
       const CmdResult r = run_fault(env, run_args(k, out), tmp_.path());
       EXPECT_EQ(r.code, 4) << r.err;
-      EXPECT_NE(r.err.find("csgm: verification failed: engine '" + k + "' differs from the model: 1 words on 1 of " +
+      EXPECT_NE(r.err.find("csgm: verification failed: engine '" + k + "' differs from the model: 1 word on 1 of " +
                            std::to_string(kW * kH) + " pixels"),
                 std::string::npos)
           << r.err;
@@ -164,7 +164,7 @@ TEST_F(CliVerify, FlippedBitFailsEvalAndCompare) {
     EXPECT_EQ(bad.code, 4) << bad.err;
     EXPECT_NE(bad.err.find("engine '" + k + "' differs from the model on pair '"), std::string::npos) << bad.err;
     EXPECT_NE(bad.err.find("x 5, y 6, final word: engine "), std::string::npos) << bad.err;
-    EXPECT_NE(bad.err.find("differs from the model or reported core errors on 1 of 1 pairs (1 words differ)"), std::string::npos)
+    EXPECT_NE(bad.err.find("differs from the model or reported core errors on 1 of 1 pairs (1 word differs)"), std::string::npos)
         << bad.err;
     const auto j = json_of(tmp_ / (cmd + ".json"));
     EXPECT_EQ(j["verification"]["ok"], false);
