@@ -119,7 +119,12 @@ class Runner:
             cmds.append(spec["chparam"])
         cmds.append("proc")
         if spec["cut"]:
-            cmds.append("cutpoint " + " ".join(f"{spec['top']}/{c}" for c in spec["cut"]))
+            # the cut stages: their cells go and every net they drove becomes a free input
+            # (`cutpoint` on the cells lost the drivers of output ports after chparam: m_axis was
+            # constant; a cover of the self-test showed it)
+            cmds.append(f"hierarchy -top {spec['top']}")
+            cmds.append("delete " + " ".join(f"{spec['top']}/{c}" for c in spec["cut"]))
+            cmds.append(f"setundef -undriven -anyseq {spec['top']}")
             cmds.append(f"hierarchy -top {spec['top']}")
         cmds += ["flatten", "opt -full",
                  f"select -assert-count {len(keep)} t:$assert {sel} %i",
