@@ -39,7 +39,8 @@ JOBS = {
     "framer_cfg": dict(top="csgm_top", rtl="all", extra=[], chparam="", cut=CUT_STAGES),
     # the output stage (csgm_median, m_axis of csgm_top) with an 8x8 line buffer
     "out_stage": dict(top="fv_out_stage", rtl=["csgm_pkg.sv", "csgm_ram_sdp.sv", "csgm_median.sv"],
-                      extra=[os.path.join(HERE, "fv_out_stage.sv")], chparam="", cut=[]),
+                      extra=[os.path.join(HERE, "fv_out_stage.sv")], chparam="", cut=[],
+                      one_by_one=True),
 }
 
 
@@ -240,20 +241,32 @@ def main():
     t_all = time.time()
     for job in jobs:
         props = [p for p in runner.names(job, RTL, "P_") if not only or p in only]
-        # all assertions of the job in one BMC (ABC's bmc3 is much faster on the whole set than on
-        # single properties); on a failure, bisect to name the failing property
-        try:
-            ok, why, dt = runner.check(job, props)
-            if not ok:
-                name, why = runner.find_failing(job, props)
-                why = f"{name} {why}"
-        except RuntimeError as e:
-            ok, why, dt = False, str(e), 0.0
-        print(f"{job:10s} {len(props):2d} properties {'PASS' if ok else 'FAIL'} depth {args.depth} "
-              f"{dt:6.1f} s {why}", flush=True)
-        if ok:
-            print(f"{job:10s}   " + " ".join(props), flush=True)
-        failures += not ok
+        if JOBS[job].get("one_by_one"):
+            # the output stage: single properties are faster than the whole set
+            for p in props:
+                try:
+                    ok, why, dt = runner.check(job, [p])
+                except RuntimeError as e:
+                    ok, why, dt = False, str(e), 0.0
+                print(f"{job:10s} {p:26s} {'PASS' if ok else 'FAIL'} depth {args.depth} "
+                      f"{dt:6.1f} s {why}", flush=True)
+                failures += not ok
+            props = []
+        if props:
+            # all assertions of the job in one BMC (ABC's bmc3 is much faster on the framer's whole set
+            # than on single properties); on a failure, bisect to name the failing property
+            try:
+                ok, why, dt = runner.check(job, props)
+                if not ok:
+                    name, why = runner.find_failing(job, props)
+                    why = f"{name} {why}"
+            except RuntimeError as e:
+                ok, why, dt = False, str(e), 0.0
+            print(f"{job:10s} {len(props):2d} properties {'PASS' if ok else 'FAIL'} depth {args.depth} "
+                  f"{dt:6.1f} s {why}", flush=True)
+            if ok:
+                print(f"{job:10s}   " + " ".join(props), flush=True)
+            failures += not ok
         if not args.no_covers:
             covers = [c for c in runner.names(job, RTL, "C_", ("FV_COVER_AS_ASSERT",))
                       if not only or c in only]
