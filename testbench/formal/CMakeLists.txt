@@ -5,9 +5,9 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(_fv ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_formal.py
         --gen-dir ${CSGM_GEN_DIR} --config small --depth 40)
-# the framer: 18 properties and 7 covers, about 30 s
+# the framer: 18 properties and 7 covers, about a minute
 add_test(NAME Formal.framer COMMAND ${_fv} --jobs framer --out ${CMAKE_CURRENT_BINARY_DIR}/framer)
-# the framer's mutations: 17 mutants, each property killed at least once, a few minutes
+# the framer's mutations: 19 mutants, each property killed at least once, about 3 minutes
 add_test(NAME Formal.framer.selftest
          COMMAND ${_fv} --jobs framer --no-covers --selftest --timeout 300 --out ${CMAKE_CURRENT_BINARY_DIR}/framer_st)
 # the output stage (csgm_median): 5 properties and 2 covers, about 3 minutes
