@@ -241,6 +241,53 @@ module csgm_axi_top #(
   end
 
 `ifndef SYNTHESIS
+  // AXI4-Lite rules on both sides of the port (IHI 0022): a VALID stays high with its payload
+  // until its handshake.  The slave's side is what the register block guarantees; the master's
+  // side catches a bad interconnect or testbench.
+  logic axil_q_init, aw_hold_q, w_hold_q, ar_hold_q, b_hold_q, r_hold_q;
+  logic [AddrW-1:0] awaddr_q, araddr_q;
+  logic [31:0] wdata_q, rdata_q;
+  logic [3:0]  wstrb_q;
+  logic [1:0]  bresp_q, rresp_q;
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) begin
+      axil_q_init <= 1'b0;
+      aw_hold_q <= 1'b0;
+      w_hold_q  <= 1'b0;
+      ar_hold_q <= 1'b0;
+      b_hold_q  <= 1'b0;
+      r_hold_q  <= 1'b0;
+    end else begin
+      axil_q_init <= 1'b1;
+      aw_hold_q <= s_axil_awvalid && !s_axil_awready;
+      w_hold_q  <= s_axil_wvalid && !s_axil_wready;
+      ar_hold_q <= s_axil_arvalid && !s_axil_arready;
+      b_hold_q  <= s_axil_bvalid && !s_axil_bready;
+      r_hold_q  <= s_axil_rvalid && !s_axil_rready;
+    end
+    awaddr_q <= s_axil_awaddr;
+    araddr_q <= s_axil_araddr;
+    wdata_q  <= s_axil_wdata;
+    wstrb_q  <= s_axil_wstrb;
+    bresp_q  <= s_axil_bresp;
+    rdata_q  <= s_axil_rdata;
+    rresp_q  <= s_axil_rresp;
+  end
+  always_ff @(posedge clk_i) begin
+    if (rst_ni && axil_q_init) begin
+      assert (!b_hold_q || (s_axil_bvalid && s_axil_bresp == bresp_q))
+        else $error("csgm_axi_top: BVALID/BRESP changed before BREADY");
+      assert (!r_hold_q || (s_axil_rvalid && s_axil_rdata == rdata_q && s_axil_rresp == rresp_q))
+        else $error("csgm_axi_top: RVALID/RDATA/RRESP changed before RREADY");
+      assert (!aw_hold_q || (s_axil_awvalid && s_axil_awaddr == awaddr_q))
+        else $error("csgm_axi_top: master dropped AWVALID or changed AWADDR before AWREADY");
+      assert (!w_hold_q || (s_axil_wvalid && s_axil_wdata == wdata_q && s_axil_wstrb == wstrb_q))
+        else $error("csgm_axi_top: master dropped WVALID or changed WDATA/WSTRB before WREADY");
+      assert (!ar_hold_q || (s_axil_arvalid && s_axil_araddr == araddr_q))
+        else $error("csgm_axi_top: master dropped ARVALID or changed ARADDR before ARREADY");
+    end
+  end
+
   // the local check and csgm_top's agree: a load this module lets through is never refused
   logic fired_q;
   always_ff @(posedge clk_i) begin
