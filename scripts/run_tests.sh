@@ -10,6 +10,11 @@ scripts/build.sh
 # current Yosys + nextpnr-ecp5 from PyPI for the PnrEcp5 tests (label fpga); they report SKIPPED
 # where the tools cannot be installed
 scripts/install_fpga_tools.sh || echo "run_tests: ECP5 tools not installed; PnrEcp5.* will be SKIPPED"
+# PeakRDL from PyPI for the register-map drift test RegsGenerated.NoDrift (SKIPPED without it)
+if [ ! -x build/rdl-venv/bin/peakrdl ]; then
+  scripts/regs/gen_regs.sh --install --check >/dev/null ||
+    echo "run_tests: PeakRDL not installed or the register map drifted; RegsGenerated.NoDrift says which"
+fi
 JOBS=${CSGM_JOBS:-$(nproc)}
 (cd build && ctest --output-on-failure -j"$JOBS" -LE full "$@")
 case "${CSGM_SANITIZE_JOB:-1}" in
