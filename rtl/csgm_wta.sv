@@ -114,9 +114,14 @@ module csgm_wta #(
     for (int i = 0; i < MaxDisp; i++) begin
       far[i] = act_q[i] && (32'(i) + 1 < 32'(va_bd) || 32'(i) > 32'(va_bd) + 1);
     end
-    // neighbours of the winner (used only when 1 <= d* <= D-2); 0 outside the lanes
-    sa = (va_bd == '0) ? '0 : s_pad[32'(bd_m1)*A +: A];
-    sb = (32'(va_bd) + 1 >= 32'(MaxDisp)) ? '0 : s_pad[32'(bd_p1)*A +: A];
+    // neighbours of the winner (used only when 1 <= d* <= D-2); 0 outside the lanes.  An AND-OR
+    // select: an index times A in a part-select becomes a DSP multiply on the critical path
+    sa = '0;
+    sb = '0;
+    for (int d = 0; d < Np2; d++) begin
+      sa = sa | ((va_bd != '0 && bd_m1 == DispIdxW'(d)) ? s_pad[d*A +: A] : '0);
+      sb = sb | ((32'(va_bd) + 1 < 32'(MaxDisp) && bd_p1 == DispIdxW'(d)) ? s_pad[d*A +: A] : '0);
+    end
     has_nb = va_bd != '0 && 32'(va_bd) + 2 <= 32'(num_disp_i);
   end
   logic                vm_q, nbm_q;
