@@ -47,8 +47,16 @@ if(CSGM_HLS_VENDOR_INCLUDE AND EXISTS "${CSGM_HLS_VENDOR_INCLUDE}/ap_int.h")
   target_compile_definitions(csgm_hls_vendor INTERFACE CSGM_VENDOR_HLS)
   # the pragmas reach g++ / clang++ as #pragma HLS ...: not theirs
   # (and g++ sees uninitialised reads inside the vendor's ap_private default constructor)
+  # Sanitizer builds: the vendor's ap_private.h shifts negative signed values left (defined from
+  # C++20, undefined in C++14 as UBSan sees it; arithmetic as intended on every compiler), so UBSan's
+  # shift-base check is waived in the translation units built with the vendor types only; the same
+  # kernels under native types (model engine, model tests) keep every check.
+  set(_hls_vendor_san "")
+  if(CSGM_SANITIZE OR CSGM_FUZZ)
+    set(_hls_vendor_san -fno-sanitize=shift-base)
+  endif()
   target_compile_options(csgm_hls_vendor INTERFACE -Wno-unknown-pragmas -Werror=narrowing
-                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized> ${_hls_vendor_san})
   target_link_libraries(csgm_hls_vendor INTERFACE csgm_hls_top)
 else()
   message(STATUS "csgm: no ap_int.h ($XILINX_HLS/include, ${_hls_third_party}): HlsCsim.* report SKIPPED, the hls engine uses native types")
@@ -193,7 +201,7 @@ if(CSGM_HLS_VENDOR)
   # the per-configuration units hold the HLS top under the vendor's types (csgm::vendor::...); the
   # model engine in the same binary uses csgm::native:: (docs/hls.md, "Type modes")
   set_source_files_properties(${_hls_engine_cfg_srcs} PROPERTIES COMPILE_DEFINITIONS CSGM_VENDOR_HLS
-                              COMPILE_OPTIONS "-Wno-unknown-pragmas;-Werror=narrowing;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
+                              COMPILE_OPTIONS "-Wno-unknown-pragmas;-Werror=narrowing;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>;${_hls_vendor_san}")
   target_include_directories(csgm_hls_engine SYSTEM PRIVATE ${_hls_vendor_dirs})
   target_compile_definitions(csgm_hls_engine PUBLIC CSGM_HLS_ENGINE_VENDOR=1)
 else()
