@@ -10,6 +10,8 @@ scripts/build.sh
 # current Yosys + nextpnr-ecp5 from PyPI for the PnrEcp5 tests (label fpga); they report SKIPPED
 # where the tools cannot be installed
 scripts/install_fpga_tools.sh || echo "run_tests: ECP5 tools not installed; PnrEcp5.* will be SKIPPED"
+# FuseSoC, cocotb and cocotbext-axi from PyPI for FuseSoC.* and Cocotb.* (SKIPPED without them)
+scripts/install_ip_tools.sh || echo "run_tests: IP tools not installed; FuseSoC.* and Cocotb.* will be SKIPPED"
 # PeakRDL from PyPI for the register-map drift test RegsGenerated.NoDrift (SKIPPED without it)
 if [ ! -x build/rdl-venv/bin/peakrdl ]; then
   scripts/regs/gen_regs.sh --install --check >/dev/null ||

@@ -7,7 +7,7 @@ add_custom_command(OUTPUT ${_synth_tpl_cpp}
                    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.py ${_synth_tpl_cpp} ${_synth_tpls}
                    DEPENDS ${_synth_tpls} ${CMAKE_CURRENT_SOURCE_DIR}/embed_templates.py
                    COMMENT "Embedding the synthesis-input templates")
-add_library(csgm_synth STATIC synth_writer.cpp ${_synth_tpl_cpp})
+add_library(csgm_synth STATIC synth_writer.cpp ip_writer.cpp ${_synth_tpl_cpp})
 target_include_directories(csgm_synth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(csgm_synth PUBLIC csgm_model)
 target_compile_definitions(csgm_synth PRIVATE CSGM_SYNTH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CSGM_SYNTH_GEN_DIR="${CSGM_GEN_DIR}")

@@ -11,6 +11,7 @@
 
 #include "csgm/runtime.hpp"
 #include "csgm_params.hpp"
+#include "ip_writer.hpp"
 #include "synth_templates.hpp"
 
 #ifndef CSGM_SYNTH_SOURCE_DIR
@@ -314,6 +315,9 @@ Result write_inputs(const Options& o) {
   }
   fs::permissions(out / "yosys" / "run_yosys.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add, ec);
+  // the Vivado IP packaging of csgm_axi_top (ip_writer.hpp)
+  err = write_ip_package({c->name, c->description, fs::weakly_canonical(src).string(), out.string(), out_pkg.string()}, r.files);
+  if (!err.empty()) return fail(err);
   return r;
 }
 
