@@ -40,3 +40,12 @@ foreach(cfg small default)
     set_tests_properties(IpPackage.${cfg}.Tcl PROPERTIES LABELS hls TIMEOUT 60 FIXTURES_REQUIRED synth_inputs_${cfg})
   endif()
 endforeach()
+
+# the generator refuses a configuration csgm_params.toml does not define, in one line, non-zero
+add_test(NAME FuseSoC.GeneratorRejectsUnknownConfig
+         COMMAND sh -c "[ -x '${CSGM_IP_VENV}/bin/python3' ] || { echo 'SKIPPED: no ${CSGM_IP_VENV}'; exit 77; }
+                        d=\$(mktemp -d) && cd \$d &&
+                        printf 'files_root: ${CMAKE_SOURCE_DIR}\\nparameters: {config: no_such_config}\\nvlnv: census-sgm:ip:csgm_axi_top-params_x:1.0.0\\n' > in.yml &&
+                        if '${CSGM_IP_VENV}/bin/python3' ${CMAKE_SOURCE_DIR}/scripts/fusesoc/csgm_params_gen.py in.yml 2> err.txt; then echo 'accepted'; exit 1; fi;
+                        cat err.txt; grep -q \"no configuration 'no_such_config'\" err.txt && [ ! -e csgm_params_pkg.sv ] && [ ! -e csgm_axi_top-params_x.core ]")
+set_tests_properties(FuseSoC.GeneratorRejectsUnknownConfig PROPERTIES LABELS rtl TIMEOUT 60 SKIP_RETURN_CODE 77)
