@@ -19,5 +19,6 @@ cmake --build build-asan -j"$JOBS"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:halt_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 cd build-asan
-# bench: timing smoke tests, meaningless under the sanitizers; SynthYosys: Yosys, no C++ of ours
-ctest --output-on-failure -j"$JOBS" -LE "full|bench" -E "^SynthYosys\." "$@"
+# bench: timing smoke tests, meaningless under the sanitizers; SynthYosys: Yosys, no C++ of ours;
+# FuseSoC, Cocotb: Verilator builds of their own (no sanitized code), run once by the main job
+ctest --output-on-failure -j"$JOBS" -LE "full|bench" -E "^(SynthYosys|FuseSoC|Cocotb)\." "$@"
