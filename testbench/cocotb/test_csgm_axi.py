@@ -17,6 +17,7 @@ import zlib
 import cocotb
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, RisingEdge, with_timeout
+from cocotb.utils import get_sim_time
 from cocotbext.axi import (AxiLiteBus, AxiLiteMaster, AxiStreamBus, AxiStreamFrame, AxiStreamSink,
                            AxiStreamSource)
 
@@ -94,6 +95,19 @@ def read_pfm_words(path):
     return rows
 
 
+async def hold_rule(dut, clock, name, valid, ready, payload, errors):
+    """The AXI rule on the core's outgoing channels: once VALID is up it stays up, with the same
+    payload, until the handshake.  Violations are collected in errors (checked by the test)."""
+    held = None
+    while True:
+        await RisingEdge(clock)
+        v, r = int(valid.value), int(ready.value)
+        now = tuple(int(p.value) for p in payload)
+        if held is not None and (not v or now != held):
+            errors.append(f"{name}: VALID dropped or payload changed before the handshake at {get_sim_time('ns')} ns")
+        held = now if (v and not r) else None
+
+
 @cocotb.test()
 async def frame_matches_model(dut):
     model_dir = os.environ["CSGM_COCOTB_MODEL_DIR"]
@@ -126,6 +140,11 @@ async def frame_matches_model(dut):
     await ClockCycles(dut.clk_i, 8)
     dut.rst_ni.value = 1
     await ClockCycles(dut.clk_i, 4)
+    rule_errors = []
+    for name, pre, sigs in (("m_axis", "m_axis_t", ("data", "user", "last")), ("s_axil R", "s_axil_r", ("data", "resp")),
+                            ("s_axil B", "s_axil_b", ("resp",))):
+        cocotb.start_soon(hold_rule(dut, dut.clk_i, name, getattr(dut, pre + "valid"), getattr(dut, pre + "ready"),
+                                    [getattr(dut, pre + s) for s in sigs], rule_errors))
 
     async def rd(name):
         return int.from_bytes((await axil.read(REG[name], 4)).data, "little")
@@ -163,6 +182,7 @@ async def frame_matches_model(dut):
     assert (status >> 8) & 0x1F == 0, f"STATUS errors 0x{(status >> 8) & 0x1F:x}"
     cycles = await rd("LAST_CYCLES")
 
+    assert not rule_errors, f"{len(rule_errors)} AXI handshake rule violations, first: {rule_errors[0]}"
     bad = []
     for y in range(h):
         for x in range(w):
