@@ -4,8 +4,11 @@ configuration of scripts/params/csgm_params.toml, written by scripts/params/gen_
 one source of the parameters), as a core FuseSoC puts first in the file list.
 
 FuseSoC calls it as `python3 csgm_params_gen.py INPUT.yml` in the generator's work folder; INPUT
-holds files_root (the folder of census_sgm.core), vlnv and parameters {config: NAME}.  A missing or
-unknown configuration is a one-line error and a non-zero exit.
+holds files_root (the folder of the core that calls the generator: census_sgm.core, or a design
+depending on it), vlnv and parameters {config: NAME[, toml: FILE]}.  FILE (relative to files_root)
+replaces scripts/params/csgm_params.toml, for a design with configurations of its own;
+gen_params.py is always this repository's.  A missing or unknown configuration is a one-line
+error and a non-zero exit.
 """
 import os
 import shutil
@@ -25,12 +28,17 @@ def main():
     if len(sys.argv) != 2:
         sys.exit("usage: csgm_params_gen.py INPUT.yml (run by FuseSoC)")
     data = read_input(sys.argv[1])
-    root = data["files_root"]
-    config = (data.get("parameters") or {}).get("config")
+    params = data.get("parameters") or {}
+    config = params.get("config")
     if not config:
         sys.exit("csgm_params_gen: parameter 'config' missing (census_sgm.core generate section)")
-    toml = os.path.join(root, "scripts", "params", "csgm_params.toml")
-    gen = os.path.join(root, "scripts", "params", "gen_params.py")
+    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    gen = os.path.join(repo, "scripts", "params", "gen_params.py")
+    toml = os.path.join(repo, "scripts", "params", "csgm_params.toml")
+    if params.get("toml"):
+        toml = os.path.join(data["files_root"], params["toml"])
+        if not os.path.isfile(toml):
+            sys.exit(f"csgm_params_gen: parameter toml: {toml} does not exist")
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([sys.executable, gen, "--toml", toml, "--out", tmp], check=True,
                        stdout=subprocess.DEVNULL)
