@@ -6,6 +6,9 @@
 // by VPI only and keep their value.  Same names as csgm_axi_top's ports (cocotbext-axi finds the
 // buses by prefix).
 module csgm_cocotb_top;
+  // the inputs are written by cocotb only, the outputs read by it only
+  /* verilator lint_off UNDRIVEN */
+  /* verilator lint_off UNUSEDSIGNAL */
   localparam int AddrW = csgm_regs_pkg::CSGM_REGS_MIN_ADDR_WIDTH;
   logic clk_i, rst_ni;
   logic s_axil_awvalid, s_axil_awready, s_axil_wvalid, s_axil_wready, s_axil_bvalid, s_axil_bready;
@@ -21,6 +24,9 @@ module csgm_cocotb_top;
   logic [15:0] m_axis_tdata;
   logic [24:0] m_axis_tuser;
   logic irq_o;
+
+  /* verilator lint_on UNUSEDSIGNAL */
+  /* verilator lint_on UNDRIVEN */
 
   csgm_axi_top u_dut (.*);
 endmodule

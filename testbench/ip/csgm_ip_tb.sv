@@ -5,7 +5,10 @@
 // subpixel step either side), every line must end with tlast, the frame must start with tuser, the
 // done interrupt must rise, FRAMES_DONE must read 1 and STATUS no error.  Any failure is $fatal
 // (non-zero exit); "csgm_ip_tb: PASS" is printed on success.  Verilator --binary (--timing).
-`timescale 1ns / 1ps
+// Testbench waivers (Verilator -Wall): counters and the clock are blocking assignments in clocked
+// processes, and the register words are read only in the fields this test needs.
+/* verilator lint_off BLKSEQ */
+/* verilator lint_off UNUSEDSIGNAL */
 module csgm_ip_tb;
   localparam int AddrW = csgm_regs_pkg::CSGM_REGS_MIN_ADDR_WIDTH;
   // register offsets (docs/integration_regs.md, generated from rtl/regs/csgm_regs.rdl)
@@ -88,7 +91,6 @@ module csgm_ip_tb;
 
   int width, height, num_disp;
   int out_beats = 0, out_lines = 0, near = 0, interior = 0;
-  bit in_done = 1'b0;
 
   // video in, with random valid pauses
   task automatic send_frame();
@@ -107,7 +109,6 @@ module csgm_ip_tb;
       end
     @(negedge clk);
     s_tvalid = 1'b0;
-    in_done = 1'b1;
   endtask
 
   // video out, with random ready pauses; checks framing and the interior disparities
