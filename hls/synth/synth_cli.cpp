@@ -11,7 +11,7 @@ namespace csgm::synth {
 SynthCommand::SynthCommand(CLI::App& app) {
   cmd_ = app.add_subcommand("synth",
                             "Write the synthesis inputs of a configuration: Vitis HLS run_hls.tcl, Vivado tcl + xdc, "
-                            "Yosys scripts, the RTL source list and a README.txt (docs/hls.md)");
+                            "Yosys scripts, the RTL source list, a Vivado IP packaging script (ip/) and a README.txt (docs/hls.md)");
   cmd_->add_option("-c,--config", o_.config, "Configuration (" + config_names() + ")")->type_name("NAME")->required();
   cmd_->add_option("-o,--out", o_.out_dir, "Output folder (created; its files are overwritten)")->type_name("DIR")->required();
   cmd_->add_option("--part", o_.part,
