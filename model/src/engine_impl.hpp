@@ -2,6 +2,8 @@
 #pragma once
 
 #include <chrono>
+#include <memory>
+#include <new>
 #include <stdexcept>
 
 #include "csgm/engine.hpp"
@@ -9,10 +11,27 @@
 
 namespace csgm::detail {
 
+/// The pipeline state (line and stripe buffers: 4 MB for `default`, 60 MB for a whole-frame stripe)
+/// on the streams' storage: huge pages, reused by the next engine of the process.
+template <class T>
+struct BigDelete {
+  void operator()(T* p) const {
+    p->~T();
+    stream_storage::Allocator<T>().deallocate(p, 1);
+  }
+};
+template <class T>
+using BigPtr = std::unique_ptr<T, BigDelete<T>>;
+template <class T>
+BigPtr<T> make_big() {
+  T* p = stream_storage::Allocator<T>().allocate(1);
+  return BigPtr<T>(new (p) T());
+}
+
 template <class Cfg>
 class ModelEngineImpl final : public Engine {
  public:
-  ModelEngineImpl() : info_(ConfigInfo::of<Cfg>()), st_(new PipelineState<Cfg>()), streams_(new PipelineStreams<Cfg>()) {}
+  ModelEngineImpl() : info_(ConfigInfo::of<Cfg>()), st_(make_big<PipelineState<Cfg>>()), streams_(new PipelineStreams<Cfg>()) {}
   const ConfigInfo& config() const override { return info_; }
   std::string kind() const override { return "model"; }
 
@@ -23,8 +42,8 @@ class ModelEngineImpl final : public Engine {
       throw std::invalid_argument("runtime width/height differ from the image size");
     const size_t n = static_cast<size_t>(p.width) * p.height;
     if (p.left.size() != n || p.right.size() != n) throw std::invalid_argument("image buffers do not match width*height");
+    reserve(n);
     stream<PixelBeat>& in = in_;
-    in.reserve(n);
     for (int y = 0; y < p.height; ++y)
       for (int x = 0; x < p.width; ++x) {
         PixelBeat b;
@@ -58,8 +77,25 @@ class ModelEngineImpl final : public Engine {
   }
 
  private:
+  /// Room for a whole frame of n pixels in every stream before the frame runs (the C-simulation
+  /// schedule fills each stream with the whole frame before the next stage reads it): no growth by
+  /// doubling, so no copying and no second first-touch of the larger buffers.  Kept across frames.
+  void reserve(size_t n) {
+    in_.reserve(n);
+    out_.reserve(n);
+    unf_.reserve(n);
+    PipelineStreams<Cfg>& s = *streams_;
+    if (Cfg::Cost == params::CostKind::Census) s.census.reserve(n);  // SAD reads the grey beats
+    s.cost.reserve(n);
+    s.agg.reserve(n);
+    s.wta.reserve(n);
+    s.lr.reserve(n);
+    s.ordered.reserve(n);
+    s.filled.reserve(n);
+  }
+
   ConfigInfo info_;
-  std::unique_ptr<PipelineState<Cfg>> st_;
+  BigPtr<PipelineState<Cfg>> st_;
   std::unique_ptr<PipelineStreams<Cfg>> streams_;
   stream<PixelBeat> in_{"in"};
   stream<OutBeat> out_{"out"};

@@ -7,13 +7,16 @@
 // Per-stage times are reported as counters of BM_Model (the C-simulation schedule runs the stages
 // one after the other, so each is timed on its own).
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -91,6 +94,104 @@ void BM_Model(benchmark::State& state, const char* config) {
   state.SetLabel(p.name);
 }
 
+void set_stage_counters(benchmark::State& state, const double* stage_sum, double n) {
+  for (int i = 0; i < csgm::kNumModelStages; ++i)
+    state.counters[std::string(csgm::Engine::stage_name(i)) + "_ms"] = benchmark::Counter(stage_sum[i] / n);
+}
+
+csgm::Runtime bench_runtime(const char* config, const BenchPair& p) {
+  csgm::Runtime rt = csgm::make_model_engine(config)->config().defaults;
+  rt.width = p.grey.width;
+  rt.height = p.grey.height;
+  rt.num_disp = p.num_disp;
+  return rt;
+}
+
+// A new engine each iteration, one frame with it: the engine's construction and the first frame of
+// its state and streams, in a process that has run frames before (as every pair of an RTL/HLS
+// check or every worker of `csgm eval --threads N`).
+void BM_ModelNewEngine(benchmark::State& state, const char* config) {
+  const BenchPair& p = pair();
+  const csgm::Runtime rt = bench_runtime(config, p);
+  double stage[csgm::kNumModelStages] = {};
+  for (auto _ : state) {
+    auto eng = csgm::make_model_engine(config);
+    csgm::FrameResult r = eng->run(p.grey, rt);
+    benchmark::DoNotOptimize(r.disp.data());
+    for (int i = 0; i < csgm::kNumModelStages; ++i) stage[i] += r.stage_ms[i];
+  }
+  set_stage_counters(state, stage, static_cast<double>(state.iterations()));
+  state.counters["px_per_s"] = benchmark::Counter(static_cast<double>(p.grey.width) * p.grey.height,
+                                                 benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(p.name);
+}
+
+// The first frame of a fresh process, which is what `csgm run` is: every iteration starts this
+// program again (kFirstFrameEnv names the configuration), which loads the pair, then times the
+// engine's construction and one frame and prints the figures; the iteration time is that time
+// (process start and image loading excluded).  Counter pipeline_ms: the frame alone, the total_ms
+// that `csgm run` writes to run.json; cpu_ms and page_faults: user + system time and page faults of
+// construction and frame (the figures that depend least on the load of the machine).
+constexpr const char* kFirstFrameEnv = "CSGM_BENCH_FIRST_FRAME";
+
+double cpu_ms() {  // user + system time of this process
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+double page_faults() {  // minor + major page faults of this process so far
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_minflt + u.ru_majflt);
+}
+
+int first_frame_child(const char* config) {
+  const BenchPair& p = pair();
+  const csgm::Runtime rt = bench_runtime(config, p);
+  const double c0 = cpu_ms(), f0 = page_faults();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto eng = csgm::make_model_engine(config);
+  csgm::FrameResult r = eng->run(p.grey, rt);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("%.6f %.6f %.0f %.6f", ms, cpu_ms() - c0, page_faults() - f0, r.total_ms);
+  for (int i = 0; i < csgm::kNumModelStages; ++i) std::printf(" %.6f", r.stage_ms[i]);
+  std::printf("\n");
+  return 0;
+}
+
+void BM_ModelFirstFrame(benchmark::State& state, const char* config) {
+  const BenchPair& p = pair();
+  double stage[csgm::kNumModelStages] = {}, pipeline_ms = 0, frame_cpu_ms = 0, faults = 0;
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string cmd = std::string(kFirstFrameEnv) + "=" + config + " '" + self + "' 2>/dev/null";
+  for (auto _ : state) {
+    std::FILE* f = popen(cmd.c_str(), "r");
+    constexpr int kFields = 4 + csgm::kNumModelStages;
+    double v[kFields] = {};
+    int got = 0;
+    if (f) {
+      while (got < kFields && std::fscanf(f, "%lf", &v[got]) == 1) ++got;
+      if (pclose(f) != 0) got = -1;
+    }
+    if (got != kFields) {
+      state.SkipWithError("the first-frame child process failed");
+      return;
+    }
+    state.SetIterationTime(v[0] / 1000.0);
+    frame_cpu_ms += v[1];
+    faults += v[2];
+    pipeline_ms += v[3];
+    for (int i = 0; i < csgm::kNumModelStages; ++i) stage[i] += v[4 + i];
+  }
+  const double n = static_cast<double>(state.iterations());
+  set_stage_counters(state, stage, n);
+  state.counters["pipeline_ms"] = benchmark::Counter(pipeline_ms / n);
+  state.counters["cpu_ms"] = benchmark::Counter(frame_cpu_ms / n);
+  state.counters["page_faults"] = benchmark::Counter(faults / n);
+  state.SetLabel(p.name);
+}
+
 void BM_OpenCV(benchmark::State& state, int mode, int block) {
   const BenchPair& p = pair();
   cv::setNumThreads(1);
@@ -115,8 +216,17 @@ void BM_OpenCV(benchmark::State& state, int mode, int block) {
 
 BENCHMARK_CAPTURE(BM_Model, default, "default")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Model, p4, "p4")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ModelFirstFrame, default, "default")->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK_CAPTURE(BM_ModelNewEngine, default, "default")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_OpenCV, HH, cv::StereoSGBM::MODE_HH, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_OpenCV, SGBM, cv::StereoSGBM::MODE_SGBM, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_OpenCV, 3WAY, cv::StereoSGBM::MODE_SGBM_3WAY, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (const char* config = std::getenv(kFirstFrameEnv)) return first_frame_child(config);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

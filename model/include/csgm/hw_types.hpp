@@ -25,6 +25,8 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include "csgm/stream_storage.hpp"
 #endif
 
 // Pragmas pass through to an HLS tool and vanish for the native build.  The argument is
@@ -69,7 +71,8 @@ using uint_t = typename detail::UintFor<W>::type;
 
 /// FIFO with the hls::stream interface.  Unbounded in C simulation, as Vitis' own C model is.
 /// Stored as a vector with a read index (the C-simulation schedule writes a whole frame, then reads
-/// it), reset when drained so its capacity is reused frame after frame.
+/// it), reset when drained so its capacity is reused frame after frame; a frame-sized buffer lives
+/// on huge pages and is reused by the next stream of its size (stream_storage.hpp).
 /// Reading an empty stream is a model bug: it aborts with the stream's name.
 template <class T>
 class stream {
@@ -107,7 +110,7 @@ class stream {
   void operator<<(const T& v) { write(v); }
 
  private:
-  std::vector<T> q_;
+  std::vector<T, stream_storage::Allocator<T>> q_;
   std::size_t head_ = 0;
   std::string name_ = "unnamed";
 };
