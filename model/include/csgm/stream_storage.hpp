@@ -5,11 +5,12 @@
 // 138 bytes), ~70 MB for all streams of a frame.  On 4 KiB pages the first frame of a process pays
 // a page fault per 4 KiB of that (~17000 faults, several times the frame's arithmetic), and every
 // frame of a new engine pays them again, because the C library returns buffers that large to the
-// system when they are freed.  Here a buffer of at least 1 MiB is mapped on its own, in whole 2 MiB
-// units aligned to 2 MiB and marked for transparent huge pages (madvise(MADV_HUGEPAGE), which the
-// kernel honours in its default "madvise" mode): ~40 faults a frame instead.  Freed buffers are kept for the next
-// engine of the process, up to kKeepBytes in all, so a new engine starts on memory already
-// touched.  Smaller buffers, and systems other than Linux, use the ordinary allocator.
+// system when they are freed.  Here a buffer of at least 1 MiB is mapped on its own, in whole
+// 2 MiB units aligned to 2 MiB and marked for transparent huge pages (madvise(MADV_HUGEPAGE),
+// which the kernel honours in its default "madvise" mode): ~40 faults a frame instead.  Freed
+// buffers are kept for the next engine of the process, up to kKeepBytes in all, so a new engine
+// starts on memory already touched.  Smaller buffers, systems other than Linux and
+// AddressSanitizer builds use the ordinary allocator.  docs/results.md ("Speed") has the figures.
 #pragma once
 
 #include <cstddef>
@@ -20,7 +21,17 @@
 #include <mutex>
 #include <new>
 
-#if defined(__linux__)
+// Under AddressSanitizer the ordinary allocator stays, so ASan keeps checking the stream buffers.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CSGM_STREAM_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define CSGM_STREAM_ASAN 1
+#endif
+
+#if defined(__linux__) && !defined(CSGM_STREAM_ASAN)
 #include <sys/mman.h>
 #define CSGM_STREAM_HUGE_PAGES 1
 #else
@@ -40,7 +51,7 @@ constexpr std::size_t kKeepBytes = std::size_t(256) << 20;
 inline std::size_t round_up(std::size_t bytes) { return (bytes + kHugeBytes - 1) / kHugeBytes * kHugeBytes; }
 
 #if CSGM_STREAM_HUGE_PAGES
-/// Freed big buffers: a handful at most (one per stream of the last engines), so a plain array.
+/// Freed big buffers: a handful (the streams of the last engines), so a plain array.
 class Pool {
  public:
   static Pool& get() {
@@ -116,8 +127,12 @@ struct Allocator {
 #if CSGM_STREAM_HUGE_PAGES
     if (n > 0 && n >= kBigBytes / sizeof(T)) {
       if (void* p = map_big(n * sizeof(T))) return static_cast<T*>(p);
+#if defined(__cpp_exceptions)
+      throw std::bad_alloc();  // as std::allocator does
+#else
       std::fprintf(stderr, "csgm: out of memory for a stream of %zu bytes\n", n * sizeof(T));
       std::abort();
+#endif
     }
 #endif
     return std::allocator<T>().allocate(n);
