@@ -5,7 +5,10 @@
 //   build/bin/csgm_bench_model --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
 // Per-stage times are reported as counters of BM_Model (the C-simulation schedule runs the stages
-// one after the other, so each is timed on its own).
+// one after the other, so each is timed on its own).  Three figures of the model: BM_Model, frames
+// of one engine (after a warm-up frame); BM_ModelFirstFrame, the first frame of a fresh process,
+// which is what `csgm run` is; BM_ModelNewEngine, a new engine per frame in a process that has run
+// frames before (an eval worker, the model that checks an RTL or HLS frame).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -133,6 +136,7 @@ void BM_ModelNewEngine(benchmark::State& state, const char* config) {
 // that `csgm run` writes to run.json; cpu_ms and page_faults: user + system time and page faults of
 // construction and frame (the figures that depend least on the load of the machine).
 constexpr const char* kFirstFrameEnv = "CSGM_BENCH_FIRST_FRAME";
+bool g_failed = false;  // a benchmark could not run: the program exits non-zero
 
 double cpu_ms() {  // user + system time of this process
   timespec t{};
@@ -176,6 +180,7 @@ void BM_ModelFirstFrame(benchmark::State& state, const char* config) {
     }
     if (got != kFields) {
       state.SkipWithError("the first-frame child process failed");
+      g_failed = true;
       return;
     }
     state.SetIterationTime(v[0] / 1000.0);
@@ -228,5 +233,5 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  return 0;
+  return g_failed ? 1 : 0;
 }
