@@ -1,5 +1,5 @@
-# RTL: the Verilated libraries (one per (top, configuration), shared by every test executable and
-# the csgm "rtl" engine) and the lint / Yosys tests.  The source list is rtl/csgm_top.f; the
+# RTL: the lint / Yosys / Icarus tests.  The Verilated libraries (one per (top, configuration),
+# shared by every test executable and the csgm "rtl" engine of sim/rtl) come from csgm_verilate().  The source list is rtl/csgm_top.f; the
 # configuration package comes first, from ${CSGM_GEN_DIR}/<config>/csgm_params_pkg.sv.
 include(${CMAKE_CURRENT_SOURCE_DIR}/csgm_verilate.cmake)
 
@@ -54,8 +54,3 @@ foreach(cfg ${CSGM_RTL_LINT_CONFIGS})
                       REASON "iverilog not found (CSGM_IVERILOG=${CSGM_IVERILOG}), install it with apt-get install iverilog")
   endif()
 endforeach()
-
-# the csgm "rtl" engine (sources in sim/rtl/)
-if(EXISTS ${CMAKE_SOURCE_DIR}/sim/rtl/CMakeLists.txt)
-  add_subdirectory(${CMAKE_SOURCE_DIR}/sim/rtl ${CMAKE_CURRENT_BINARY_DIR}/engine)
-endif()

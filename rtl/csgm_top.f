@@ -19,4 +19,3 @@ csgm_reorder.sv
 csgm_fill.sv
 csgm_median.sv
 csgm_top.sv
-csgm_params_export.sv

@@ -35,7 +35,7 @@ if(CSGM_VERILATOR_THREADS GREATER 1)
 endif()
 
 # Verilator line and toggle coverage in every Verilated model (scripts/coverage.sh, build-cov-rtl):
-# the test drivers (testbench/common/rtl_driver.hpp) write coverage_*.dat into $CSGM_COVERAGE_DIR.
+# the harness's drivers (sim/harness/rtl_driver.hpp) write coverage_*.dat into $CSGM_COVERAGE_DIR.
 option(CSGM_RTL_COVERAGE "Verilate with --coverage-line --coverage-toggle (scripts/coverage.sh)" OFF)
 set(_csgm_vl_cov_args "")
 if(CSGM_RTL_COVERAGE)

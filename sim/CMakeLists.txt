@@ -4,6 +4,9 @@
 #   csgm_eval  metrics, colour map, error picture, dataset discovery, the OpenCV StereoSGBM peer
 #   csgm_cli   configuration resolution (--config/--set), engines, the subcommands run/eval/compare
 #   csgm       bin/csgm: main.cpp only
+#   csgm_rtl_harness  harness/: the Verilator driver, stream agents and csgm_top runner (header-only),
+#              used by the "rtl" engine and by the RTL tests
+#   csgm_rtl_engine   rtl/: the "rtl" engine (Verilated csgm_top per configuration of CSGM_RTL_CONFIGS)
 
 add_library(csgm_io STATIC src/io.cpp src/out_dir.cpp)
 target_include_directories(csgm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -17,9 +20,16 @@ add_library(csgm_cli STATIC src/config.cpp src/engines.cpp src/report.cpp src/ve
                             src/cmd_compare.cpp src/app.cpp src/plan.cpp src/refine_step.cpp)
 target_link_libraries(csgm_cli PUBLIC csgm_eval csgm_model csgm_refine CLI11::CLI11 tomlplusplus::tomlplusplus Threads::Threads)
 
+add_library(csgm_rtl_harness INTERFACE)
+target_include_directories(csgm_rtl_harness INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/harness)
+target_link_libraries(csgm_rtl_harness INTERFACE csgm_model)
+if(CSGM_BUILD_RTL)
+  add_subdirectory(rtl)
+endif()
+
 # Optional engines.  Static registrars in static libraries are dropped by the linker, so
 # register_builtin_engines() (src/engines.cpp) calls each library's registration function
-# explicitly; the top-level CMakeLists.txt adds sim/ after rtl/ and hls/ so the targets are known.
+# explicitly; the top-level CMakeLists.txt adds sim/ after hls/ so the targets are known.
 if(TARGET csgm_rtl_engine)
   target_link_libraries(csgm_cli PUBLIC csgm_rtl_engine)
   target_compile_definitions(csgm_cli PRIVATE CSGM_HAVE_RTL_ENGINE=1)

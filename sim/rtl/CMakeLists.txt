@@ -1,4 +1,5 @@
-# csgm_rtl_engine: the "rtl" engine of the csgm command (sources here, built from rtl/CMakeLists.txt).
+# csgm_rtl_engine: the "rtl" engine of the csgm command: the Verilated csgm_top of every
+# configuration of CSGM_RTL_CONFIGS driven through the harness (sim/harness, csgm_rtl_harness).
 include(${CMAKE_SOURCE_DIR}/rtl/csgm_verilate.cmake)
 
 set(_srcs ${CMAKE_CURRENT_LIST_DIR}/rtl_engine.cpp)
@@ -24,6 +25,5 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/rtl_engine_list.inc.tmp
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/rtl_engine_list.inc.tmp ${CMAKE_CURRENT_BINARY_DIR}/rtl_engine_list.inc COPYONLY)
 
 add_library(csgm_rtl_engine STATIC ${_srcs})
-target_include_directories(csgm_rtl_engine PUBLIC ${CMAKE_CURRENT_LIST_DIR}
-                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_SOURCE_DIR}/testbench/common)
-target_link_libraries(csgm_rtl_engine PUBLIC csgm_model PRIVATE ${_libs})
+target_include_directories(csgm_rtl_engine PUBLIC ${CMAKE_CURRENT_LIST_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(csgm_rtl_engine PUBLIC csgm_model PRIVATE csgm_rtl_harness ${_libs})

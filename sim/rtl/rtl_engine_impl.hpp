@@ -1,6 +1,6 @@
 // RtlEngine for one configuration: the Verilated csgm_top of that configuration driven through
-// testbench/common/top_runner.hpp.  The comparison with the model is the caller's (csgm: run_frame,
-// sim/include/csgm/sim/verify.hpp).
+// the harness sim/harness/top_runner.hpp.  The comparison with the model is the caller's (csgm:
+// run_frame, sim/include/csgm/sim/verify.hpp).
 #pragma once
 
 #include <chrono>
@@ -54,23 +54,22 @@ class RtlEngineImpl final : public RtlEngine {
     auto& r = *runner_;
     if (!r.configure(rt)) throw std::runtime_error("rtl engine: csgm_top refused the runtime values");
     const size_t out0 = r.out().size();
-    const uint64_t stall_in0 = r.src.stall_cycles(), idle_in0 = r.src.idle_cycles();
-    const uint64_t held0 = r.sink.held_cycles();
-    const size_t sof0 = r.sof_cycles.size();
-    const uint64_t c0 = r.drv.cycles();
+    const rtl::TopStats s0 = r.stats();
+    const uint64_t c0 = r.cycles();
     const auto w0 = std::chrono::steady_clock::now();
     r.push(rtl::frame_beats(p));
     // run in slices so long frames can report progress
     constexpr uint64_t kSlice = 1 << 16, kMaxCycles = 200000000;
     for (uint64_t spent = 0;; spent += kSlice) {
       if (r.run_to(out0 + n, kSlice)) break;
-      if (r.drv.error_count() != 0) throw std::runtime_error("rtl engine: RTL assertion failed (see stderr)");
+      if (r.assertion_failed()) throw std::runtime_error("rtl engine: RTL assertion failed (see stderr)");
       if (spent + kSlice >= kMaxCycles) throw std::runtime_error("rtl engine: timeout: the frame did not come out");
       if (progress_) progress_(static_cast<double>(r.out().size() - out0) / static_cast<double>(n));
     }
     r.run_idle(100000);
     const double sim_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count();
-    const uint64_t sim_cycles = r.drv.cycles() - c0;
+    const uint64_t sim_cycles = r.cycles() - c0;
+    const rtl::TopStats& s1 = r.stats();
     FrameResult res;
     res.disp.resize(n);
     res.unfilled.resize(n);
@@ -87,16 +86,17 @@ class RtlEngineImpl final : public RtlEngine {
       const auto& o = r.out()[out0 + i];
       sideband_errors += (o.sof != (i == 0)) + (o.eol != (static_cast<int>(i % p.width) == p.width - 1));
     }
-    const uint64_t t_in = r.sof_cycles.size() > sof0 ? r.sof_cycles[sof0] : 0;
+    const size_t sof0 = s0.sof_cycles.size();
+    const uint64_t t_in = s1.sof_cycles.size() > sof0 ? s1.sof_cycles[sof0] : 0;
     const uint64_t t_first = r.out()[out0].cycle, t_last = r.out()[out0 + n - 1].cycle;
     res.stats["cycles_per_frame"] = static_cast<double>(t_last - t_in + 1);
     res.stats["cycles_per_pixel"] = static_cast<double>(t_last - t_in + 1) / static_cast<double>(n);
     res.stats["latency_cycles"] = static_cast<double>(t_first - t_in);
     // the throughput: cycles per accepted input pixel, first to last input beat of the frame
-    res.stats["input_cycles_per_pixel"] = static_cast<double>(r.last_in_cycle - t_in + 1) / static_cast<double>(n);
-    res.stats["stall_cycles_in"] = static_cast<double>(r.src.stall_cycles() - stall_in0);
-    res.stats["idle_cycles_in"] = static_cast<double>(r.src.idle_cycles() - idle_in0);
-    res.stats["stall_cycles_out"] = static_cast<double>(r.sink.held_cycles() - held0);
+    res.stats["input_cycles_per_pixel"] = static_cast<double>(s1.last_in_cycle - t_in + 1) / static_cast<double>(n);
+    res.stats["stall_cycles_in"] = static_cast<double>(s1.stall_cycles_in - s0.stall_cycles_in);
+    res.stats["idle_cycles_in"] = static_cast<double>(s1.idle_cycles_in - s0.idle_cycles_in);
+    res.stats["stall_cycles_out"] = static_cast<double>(s1.stall_cycles_out - s0.stall_cycles_out);
     res.stats["sideband_errors"] = static_cast<double>(sideband_errors);
     res.stats["status_errors"] = static_cast<double>(r.errors());
     res.stats["frames"] = static_cast<double>(++frames_);

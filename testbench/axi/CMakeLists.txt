@@ -59,5 +59,5 @@ add_executable(test_axi_top test_axi_top.cpp)
 target_link_libraries(test_axi_top PRIVATE csgm_vl_csgm_axi_top_small csgm_driver csgm_rtl_tb_common csgm_model
                       GTest::gtest_main ${OpenCV_LIBS})
 target_include_directories(test_axi_top PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/testbench/rtl)
-target_compile_definitions(test_axi_top PRIVATE CSGM_RTL_CONFIG=small CSGM_RTL_GTEST)
+target_compile_definitions(test_axi_top PRIVATE CSGM_RTL_CONFIG=small)
 gtest_discover_tests(test_axi_top PROPERTIES LABELS rtl DISCOVERY_TIMEOUT 120 TIMEOUT 600)

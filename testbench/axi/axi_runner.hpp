@@ -9,6 +9,7 @@
 #include "axil_master.hpp"
 #include "csgm_driver.h"
 #include "top_runner.hpp"
+#include "test_trace.hpp"
 
 namespace csgm::rtl {
 

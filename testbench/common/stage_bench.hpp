@@ -6,6 +6,7 @@
 
 #include "rtl_driver.hpp"
 #include "stream.hpp"
+#include "test_trace.hpp"
 
 namespace csgm::rtl {
 
@@ -34,7 +35,7 @@ class StageBench {
     return drv.run_until([&] { return sink.received.size() >= n; }, max_cycles) && drv.error_count() == 0;
   }
 
-  Driver<Top> drv;
+  TestDriver<Top> drv;
   StreamSource<In> src;
   StreamSink<Out> sink;
 };

@@ -5,16 +5,17 @@ if(NOT CSGM_BUILD_RTL)
 endif()
 include(${CMAKE_SOURCE_DIR}/rtl/csgm_verilate.cmake)
 
-# csgm_rtl_test(<name> <top> <config> <sources...>): a GoogleTest executable on one Verilated top.
+# csgm_rtl_test(<name> <top> <config> <sources...> [LABELS l...] [RTL f.sv ...]): a GoogleTest
+# executable on one Verilated top; RTL names test-only modules added to the csgm_top.f sources.
 function(csgm_rtl_test name top cfg)
-  cmake_parse_arguments(T "" "" "LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "LABELS;RTL" ${ARGN})
   if(NOT T_LABELS)
     set(T_LABELS rtl)
   endif()
-  csgm_verilate(${top} ${cfg})
+  csgm_verilate(${top} ${cfg} EXTRA_SOURCES ${T_RTL})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE csgm_vl_${top}_${cfg} csgm_rtl_tb_common csgm_model GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE CSGM_RTL_CONFIG=${cfg} CSGM_RTL_GTEST)
+  target_compile_definitions(${name} PRIVATE CSGM_RTL_CONFIG=${cfg})
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 120 TIMEOUT 3600)
 endfunction()
 
@@ -31,7 +32,9 @@ csgm_rtl_test(test_median_rtl csgm_median small test_median.cpp)
 # the whole core
 csgm_rtl_test(test_pipeline_rtl csgm_top small test_pipeline.cpp)
 target_link_libraries(test_pipeline_rtl PRIVATE ${OpenCV_LIBS})
-csgm_rtl_test(test_params_export_rtl csgm_params_export small test_params_export.cpp)
+# csgm_params_export (test only, not in csgm_top.f): the package values as ports, read back in C++
+csgm_rtl_test(test_params_export_rtl csgm_params_export small test_params_export.cpp
+              RTL ${CMAKE_SOURCE_DIR}/rtl/csgm_params_export.sv)
 csgm_rtl_test(test_bad_stream_rtl csgm_top small test_bad_stream.cpp)
 target_link_libraries(test_bad_stream_rtl PRIVATE ${OpenCV_LIBS})
 # random fault mixes, resets, long runs (docs/reliability.md): FaultsRtl.* (label rtl, about a
@@ -40,7 +43,7 @@ csgm_verilate(csgm_top small)
 add_executable(test_faults_rtl test_faults.cpp)
 target_link_libraries(test_faults_rtl PRIVATE csgm_vl_csgm_top_small csgm_rtl_tb_common csgm_model GTest::gtest_main
                       ${OpenCV_LIBS})
-target_compile_definitions(test_faults_rtl PRIVATE CSGM_RTL_CONFIG=small CSGM_RTL_GTEST)
+target_compile_definitions(test_faults_rtl PRIVATE CSGM_RTL_CONFIG=small)
 gtest_discover_tests(test_faults_rtl TEST_FILTER "FaultsRtl.*" PROPERTIES LABELS rtl DISCOVERY_TIMEOUT 120 TIMEOUT 900)
 gtest_discover_tests(test_faults_rtl TEST_FILTER "FaultsRtlSoak.*" TEST_LIST csgm_faults_soak_tests
                      PROPERTIES LABELS full DISCOVERY_TIMEOUT 120 TIMEOUT 7200)

@@ -9,6 +9,7 @@
 
 #include "model_frames.hpp"
 #include "scoreboard.hpp"
+#include "test_trace.hpp"
 #include "top_runner.hpp"
 
 namespace csgm::rtl {

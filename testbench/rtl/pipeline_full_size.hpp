@@ -21,7 +21,7 @@ template <class Cfg, class Top>
 void run_full_size_pair(const char* name, const csgm::GreyPair& p, const char* what, const Stalls& st,
                         int frames = 1) {
   const uint64_t seed = csgm::test::seed();
-  TopRunner<Cfg, Top> r(seed, st);
+  TestTopRunner<Cfg, Top> r(seed, st);
   r.reset();
   const csgm::Runtime rt = default_runtime<Cfg>(p.width, p.height);
   const auto m = run_model<Cfg>(p, rt);
@@ -34,10 +34,11 @@ void run_full_size_pair(const char* name, const csgm::GreyPair& p, const char* w
   for (int f = 0; f < frames; ++f) check_frame(sb, m, r.out(), k);
   EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
   if (frames > 1) {
-    const double period = static_cast<double>(r.sof_cycles.back() - r.sof_cycles.front()) / (frames - 1);
+    const auto& sof = r.stats().sof_cycles;
+    const double period = static_cast<double>(sof.back() - sof.front()) / (frames - 1);
     std::cout << "[ timing   ] " << name << " " << what << " " << p.width << "x" << p.height << ": " << period
               << " cycles/frame = " << period / (p.width * p.height) << " cycles/pixel, latency "
-              << r.out()[0].cycle - r.sof_cycles[0] << " cycles" << std::endl;
+              << r.out()[0].cycle - sof[0] << " cycles" << std::endl;
     // the only gap between frames is the census flush (Ry rows + Rx beats)
     const int ry = (Cfg::CensusH - 1) / 2, rx = (Cfg::CensusW - 1) / 2;
     EXPECT_LE(period, static_cast<double>(p.width) * (p.height + ry) + rx + 4);

@@ -13,7 +13,7 @@ namespace {
 using Cfg = csgm::params::Small;
 using Top = Vcsgm_top_small;
 using namespace csgm::rtl;
-using Runner = TopRunner<Cfg, Top>;
+using Runner = TestTopRunner<Cfg, Top>;
 
 constexpr int W = 37, H = 19;
 
@@ -106,7 +106,7 @@ TEST_F(BadStreamRtl, EarlyStartOfFramePadsTheCutFrame) {
 
 TEST_F(BadStreamRtl, ResetInTheMiddleOfAFrame) {
   r->push(beats(seed + 6));
-  r->drv.run_until([&] { return r->in_beats > static_cast<uint64_t>(W * H * 2 / 3); }, 1000000);
+  r->drv.run_until([&] { return r->stats().in_beats > static_cast<uint64_t>(W * H * 2 / 3); }, 1000000);
   r->src.clear();
   r->reset();
   const size_t before = r->out().size();

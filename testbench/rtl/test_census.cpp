@@ -7,10 +7,10 @@
 #include "bits.hpp"
 #include "csgm/census.hpp"
 #include "csgm_test_env.hpp"
-#include "rtl_driver.hpp"
 #include "scoreboard.hpp"
 #include "stream.hpp"
 #include "test_images.hpp"
+#include "test_trace.hpp"
 
 namespace {
 
@@ -58,7 +58,7 @@ TEST_P(CensusRtl, MatchesModel) {
   const Stalls st = std::get<0>(GetParam());
   const SizeCase sz = std::get<1>(GetParam());
   const uint64_t seed = csgm::test::seed();
-  Driver<Top> drv;
+  TestDriver<Top> drv;
   StreamSource<InBeat> src(
       [&](bool v, const InBeat& b) {
         drv->in_valid_i = v;
@@ -136,7 +136,7 @@ INSTANTIATE_TEST_SUITE_P(Small, CensusRtl,
 /// Throughput: without stalls a frame takes w*h beats plus the flush (Ry rows + Rx), one pixel per
 /// clock inside the frame.
 TEST(CensusRtlTiming, OnePixelPerClock) {
-  Driver<Top> drv;
+  TestDriver<Top> drv;
   const int w = Cfg::MaxWidth, h = 16;
   drv->width_i = w;
   drv->height_i = h;

@@ -27,7 +27,7 @@ namespace {
 using Cfg = csgm::params::Small;
 using Top = Vcsgm_top_small;
 using namespace csgm::rtl;
-using Runner = TopRunner<Cfg, Top>;
+using Runner = TestTopRunner<Cfg, Top>;
 using Rng = std::mt19937_64;
 
 int uni(Rng& g, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(g); }
@@ -344,15 +344,15 @@ class FaultBench {
     fm_.frames.clear();
     seg_beats_.clear();
     const size_t out0 = r_.out().size();
-    const uint64_t done0 = r_.frames_done;
+    const uint64_t done0 = r_.stats().frames_done;
     seg_max_stall_ = 0;
     // reset: after `reset_beats` input beats plus up to 3000 cycles
     const int total_beats_guess = items * w * h;
     const uint64_t reset_beats = reset ? static_cast<uint64_t>(uni(g_, 1, std::max(1, total_beats_guess))) : 0;
     const uint64_t reset_delay = reset ? static_cast<uint64_t>(uni(g_, 0, 3000)) : 0;
-    const uint64_t in0 = r_.in_beats;
+    const uint64_t in0 = r_.stats().in_beats;
     bool was_reset = false;
-    auto reset_now = [&]() { return reset && r_.in_beats - in0 >= reset_beats; };
+    auto reset_now = [&]() { return reset && r_.stats().in_beats - in0 >= reset_beats; };
 
     std::vector<Item> mix;
     for (int i = 0; i < items; ++i) {
@@ -387,7 +387,7 @@ class FaultBench {
       ASSERT_LE(seg_max_stall_, watchdog_limit(w, h)) << where() << "input refused for " << seg_max_stall_ << " cycles";
       if (reset_now()) {
         r_.drv.run_until([] { return false; }, reset_delay);
-        do_reset(out0, r_.in_beats - in0);
+        do_reset(out0, r_.stats().in_beats - in0);
         was_reset = true;
         break;
       }
@@ -427,7 +427,7 @@ class FaultBench {
     ASSERT_TRUE(r_.run_idle(watchdog_limit(w, h) * 4)) << where() << "not idle after the segment";
     ASSERT_LE(seg_max_stall_, watchdog_limit(w, h)) << where() << "input refused for " << seg_max_stall_ << " cycles";
     ASSERT_EQ(r_.out().size(), out0 + words) << where() << "extra output words";
-    ASSERT_EQ(r_.frames_done - done0, fm_.frames.size()) << where() << "frame-done pulses";
+    ASSERT_EQ(r_.stats().frames_done - done0, fm_.frames.size()) << where() << "frame-done pulses";
     ASSERT_EQ(r_.drv.error_count(), 0u) << where() << "an RTL assertion failed";
     compare(out0, fm_.frames.size());
     r_.clear_status();

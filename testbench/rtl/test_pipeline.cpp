@@ -13,7 +13,7 @@ namespace {
 using Cfg = csgm::params::Small;
 using Top = Vcsgm_top_small;
 using namespace csgm::rtl;
-using Runner = TopRunner<Cfg, Top>;
+using Runner = TestTopRunner<Cfg, Top>;
 
 const SizeCase kSizes[] = {{"Tiny", Cfg::CensusW, Cfg::CensusH}, {"OddWidth", 37, 19}, {"MaxWidth", Cfg::MaxWidth, Cfg::MaxHeight}};
 
@@ -47,7 +47,7 @@ TEST_P(PipelineRtl, RandomFramesMatchModel) {
   size_t k = 0;
   for (const auto& f : frames) check_frame(sb, f, r.out(), k);
   EXPECT_EQ(r.errors(), 0);
-  EXPECT_EQ(r.frames_done, 3u);
+  EXPECT_EQ(r.stats().frames_done, 3u);
   EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
 }
 
@@ -198,9 +198,10 @@ TEST(PipelineRtlTiming, OnePixelPerClock) {
   const int n = 3;
   for (int i = 0; i < n; ++i) r.push(frame_beats(p));
   ASSERT_TRUE(r.run_to(static_cast<size_t>(n) * w * h));
-  ASSERT_EQ(r.sof_cycles.size(), static_cast<size_t>(n));
-  const double period = static_cast<double>(r.sof_cycles[n - 1] - r.sof_cycles[0]) / (n - 1);
-  const uint64_t latency = r.out()[0].cycle - r.sof_cycles[0];
+  const auto& sof = r.stats().sof_cycles;
+  ASSERT_EQ(sof.size(), static_cast<size_t>(n));
+  const double period = static_cast<double>(sof[n - 1] - sof[0]) / (n - 1);
+  const uint64_t latency = r.out()[0].cycle - sof[0];
   std::cout << "[ timing   ] " << w << "x" << h << ": frame period " << period << " cycles = " << period / (w * h)
             << " cycles/pixel; latency first in -> first out " << latency << " cycles ("
             << static_cast<double>(latency) / w << " rows)" << std::endl;

@@ -1,5 +1,7 @@
-// RTL test driver: owns the VerilatedContext, the model of one Verilated top, its clock and reset
-// and, with CSGM_TRACE=1 (or an explicit file), an FST trace.  Every cycle has two phases:
+// Verilator harness (product code, used by the csgm "rtl" engine and by the RTL tests): owns the
+// VerilatedContext, the model of one Verilated top, its clock and reset and, given a file name, an
+// FST trace (the tests name it after the running test: testbench/common/test_trace.hpp).  Every
+// cycle has two phases:
 //   drive  - before the rising edge, agents set the top's inputs (valid, data, ready);
 //   sample - after the inputs have settled and just before the edge, agents record what the edge
 //            will do (a handshake happens at the edge where valid && ready).
@@ -23,41 +25,13 @@
 #include <string>
 #include <vector>
 
-// Test executables define CSGM_RTL_GTEST (trace files named after the running test); the csgm
-// engine does not link GoogleTest.
-#ifdef CSGM_RTL_GTEST
-#include <gtest/gtest.h>
-#define CSGM_RTL_HAVE_GTEST 1
-#endif
-
 namespace csgm::rtl {
-
-/// "<Suite>.<Test>.fst" of the running GoogleTest test ('/' replaced by '_'), or "" outside a test.
-inline std::string test_trace_name() {
-#ifdef CSGM_RTL_HAVE_GTEST
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  if (!info) return "";
-  std::string n = std::string(info->test_suite_name()) + "." + info->name() + ".fst";
-  for (auto& c : n)
-    if (c == '/') c = '_';
-  return n;
-#else
-  return "";
-#endif
-}
-
-/// Trace file for a test: test_trace_name() if CSGM_TRACE=1, else "".
-inline std::string trace_file_from_env() {
-  const char* e = std::getenv("CSGM_TRACE");
-  if (e && std::string(e) == "1") return test_trace_name();
-  return "";
-}
 
 template <class Top>
 class Driver {
  public:
   /// trace: FST file to write ("" = none).
-  explicit Driver(const std::string& trace = trace_file_from_env()) : ctx_(new VerilatedContext) {
+  explicit Driver(const std::string& trace = "") : ctx_(new VerilatedContext) {
     ctx_->randReset(0);
     ctx_->fatalOnError(false);  // assertion failures are counted and reported, not abort()
 #if defined(CSGM_VL_THREADS) && CSGM_VL_THREADS > 1

@@ -1,7 +1,8 @@
-// csgm_top under test: configuration handshake, AXI4-Stream source and sink with random stalls,
-// frames queued as grey pairs, every output beat recorded with its cycle.  Shared by the pipeline
-// tests and the csgm "rtl" engine (sim/rtl).  Top is the Verilated class of csgm_top for the
-// configuration Cfg.
+// csgm_top in the Verilator harness: configuration handshake, AXI4-Stream source and sink with
+// random stalls, frames queued as grey pairs, every output beat recorded with its cycle, the
+// counters of the run in TopStats.  Used by the csgm "rtl" engine (sim/rtl) and by the pipeline
+// tests; the AXI tests' runner shares the stream agents (axis_source, axis_sink).  Top is the
+// Verilated class of csgm_top for the configuration Cfg.
 #pragma once
 
 #include <cstdint>
@@ -40,15 +41,54 @@ inline std::vector<AxisIn> frame_beats(const GreyPair& p) {
   return v;
 }
 
+/// The AXI4-Stream input agent on a top's s_axis_* ports (csgm_top, csgm_axi_top).
+template <class Top>
+StreamSource<AxisIn> axis_source(Driver<Top>& drv, uint64_t seed, double idle) {
+  return StreamSource<AxisIn>(
+      [&drv](bool v, const AxisIn& b) {
+        drv->s_axis_tvalid = v;
+        drv->s_axis_tdata = static_cast<uint16_t>(b.left | (b.right << 8));
+        drv->s_axis_tuser = b.sof;
+        drv->s_axis_tlast = b.eol;
+      },
+      [&drv] { return drv->s_axis_tready != 0; }, seed, idle);
+}
+
+/// The AXI4-Stream output agent on a top's m_axis_* ports: tdata the disparity, tuser {conf,
+/// unfilled, sof}, every beat stamped with its cycle.
+template <class Top>
+StreamSink<AxisOut> axis_sink(Driver<Top>& drv, uint64_t seed, double backpressure) {
+  return StreamSink<AxisOut>(
+      [&drv](bool r) { drv->m_axis_tready = r; },
+      [&drv](AxisOut& o) {
+        o.disp = drv->m_axis_tdata;
+        o.sof = drv->m_axis_tuser & 1;
+        o.unfilled = static_cast<uint16_t>((drv->m_axis_tuser >> 1) & 0xFFFF);
+        o.conf = static_cast<uint8_t>((drv->m_axis_tuser >> 17) & 0xFF);
+        o.eol = drv->m_axis_tlast;
+        o.cycle = drv.cycles();
+        return drv->m_axis_tvalid != 0;
+      },
+      seed, backpressure);
+}
+
+/// Counters of a TopRunner since its construction (cycles are Driver::cycles() values).
+struct TopStats {
+  uint64_t in_beats = 0;             // accepted input beats
+  uint64_t frames_done = 0;          // status_frame_done_o pulses
+  uint64_t last_in_cycle = 0;        // cycle of the last accepted input beat
+  std::vector<uint64_t> sof_cycles;  // cycle of every accepted tuser beat
+  uint64_t stall_cycles_in = 0;      // input beat offered, tready low
+  uint64_t idle_cycles_in = 0;       // random idle cycles the source inserted
+  uint64_t stall_cycles_out = 0;     // output beat offered, tready held low by the sink
+};
+
 template <class Cfg, class Top>
 class TopRunner {
  public:
-  TopRunner(uint64_t seed, const Stalls& stalls, const std::string& trace = trace_file_from_env())
-      : drv(trace),
-        src([this](bool v, const AxisIn& b) { put(v, b); }, [this] { return drv->s_axis_tready != 0; }, seed,
-            stalls.idle),
-        sink([this](bool r) { drv->m_axis_tready = r; }, [this](AxisOut& o) { return get(o); }, seed + 1,
-             stalls.backpressure) {
+  /// trace: FST file of the whole run ("" = none).
+  TopRunner(uint64_t seed, const Stalls& stalls, const std::string& trace = "")
+      : drv(trace), src(axis_source(drv, seed, stalls.idle)), sink(axis_sink(drv, seed + 1, stalls.backpressure)) {
     drv.on_drive([this] {
       src.drive();
       sink.drive();
@@ -57,13 +97,16 @@ class TopRunner {
     });
     drv.on_sample([this] {
       if (drv->s_axis_tvalid && drv->s_axis_tready) {
-        ++in_beats;
-        last_in_cycle = drv.cycles();
-        if (drv->s_axis_tuser) sof_cycles.push_back(drv.cycles());
+        ++stats_.in_beats;
+        stats_.last_in_cycle = drv.cycles();
+        if (drv->s_axis_tuser) stats_.sof_cycles.push_back(drv.cycles());
       }
       src.sample();
       sink.sample();
-      if (drv->status_frame_done_o) ++frames_done;
+      stats_.stall_cycles_in = src.stall_cycles();
+      stats_.idle_cycles_in = src.idle_cycles();
+      stats_.stall_cycles_out = sink.held_cycles();
+      if (drv->status_frame_done_o) ++stats_.frames_done;
     });
     drv->cfg_valid_i = 0;
     drv->s_axis_tvalid = 0;
@@ -120,32 +163,21 @@ class TopRunner {
   }
 
   const std::vector<AxisOut>& out() const { return sink.received; }
+  /// csgm_top's status bits (TopError).
   int errors() { return drv->status_errors_o; }
+  const TopStats& stats() const { return stats_; }
+  /// Clock cycles run so far.
+  uint64_t cycles() const { return drv.cycles(); }
+  /// True once an RTL assertion ($error) has fired.
+  bool assertion_failed() const { return drv.error_count() != 0; }
 
+  // the agents, for tests that drive the top cycle by cycle or change the stalls
   Driver<Top> drv;
   StreamSource<AxisIn> src;
   StreamSink<AxisOut> sink;
-  uint64_t in_beats = 0;
-  uint64_t frames_done = 0;
-  uint64_t last_in_cycle = 0;        // cycle of the last accepted input beat
-  std::vector<uint64_t> sof_cycles;  // cycle of every accepted tuser beat
 
  private:
-  void put(bool v, const AxisIn& b) {
-    drv->s_axis_tvalid = v;
-    drv->s_axis_tdata = static_cast<uint16_t>(b.left | (b.right << 8));
-    drv->s_axis_tuser = b.sof;
-    drv->s_axis_tlast = b.eol;
-  }
-  bool get(AxisOut& o) {
-    o.disp = drv->m_axis_tdata;
-    o.sof = drv->m_axis_tuser & 1;
-    o.unfilled = static_cast<uint16_t>((drv->m_axis_tuser >> 1) & 0xFFFF);
-    o.conf = static_cast<uint8_t>((drv->m_axis_tuser >> 17) & 0xFF);
-    o.eol = drv->m_axis_tlast;
-    o.cycle = drv.cycles();
-    return drv->m_axis_tvalid != 0;
-  }
+  TopStats stats_;
   bool clear_ = false;
 };
 
