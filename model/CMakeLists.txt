@@ -28,11 +28,7 @@ target_include_directories(csgm_model PRIVATE src ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(csgm_model PUBLIC csgm_kernels)
 
 # software refinement after the hardware pipeline (confidence, texture, segmentation, plane fit)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/refine/CMakeLists.txt)
-  add_subdirectory(refine)
-endif()
+add_subdirectory(refine)
 
 # the whole-frame reference (tests only)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ref/CMakeLists.txt)
-  add_subdirectory(ref)
-endif()
+add_subdirectory(ref)

@@ -13,8 +13,6 @@ target_compile_definitions(csgm_test_support INTERFACE
   CSGM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CSGM_BINARY_DIR="${CMAKE_BINARY_DIR}")
 target_include_directories(csgm_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
-foreach(sub support model common rtl icarus hls cli refine bench fuzz fpga axi formal)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
+foreach(sub model common rtl icarus hls cli refine bench fuzz fpga axi formal)
+  add_subdirectory(${sub})
 endforeach()

@@ -59,19 +59,16 @@ class Engine {
  protected:
   std::function<void(double)> progress_;
 };
-using ModelEngine = Engine;
 
 /// The streaming model of a configuration; nullptr if there is no such configuration.
 std::unique_ptr<Engine> make_model_engine(const std::string& config_name);
 
 /// Registry of engine kinds: "model" is always there; the RTL and HLS libraries register theirs
-/// with a static EngineRegistrar.  make_engine returns nullptr for an unknown kind or configuration.
+/// from register_rtl_engine() / register_hls_engine(), which the command calls at start-up
+/// (csgm::register_builtin_engines).  make_engine returns nullptr for an unknown kind or configuration.
 using EngineFactory = std::function<std::unique_ptr<Engine>(const std::string& config_name)>;
 void register_engine(const std::string& kind, EngineFactory f);
 std::unique_ptr<Engine> make_engine(const std::string& kind, const std::string& config_name);
 std::vector<std::string> engine_kinds();
-struct EngineRegistrar {
-  EngineRegistrar(const std::string& kind, EngineFactory f) { register_engine(kind, std::move(f)); }
-};
 
 }  // namespace csgm

@@ -19,8 +19,7 @@
 namespace csgm {
 inline namespace CSGM_TYPE_NS {
 
-/// The model's stages, in pipeline order (names shared with the RTL modules and the docs).
-constexpr const char* kStageNames[] = {"census", "cost", "aggregate", "wta", "lr_check", "reorder", "fill", "median"};
+/// The model's timed stages (StageTimes; their names: Engine::stage_name).
 constexpr int kNumStages = 8;
 
 template <class Cfg>
