@@ -17,7 +17,7 @@ add_library(csgm_eval STATIC src/eval.cpp src/dataset.cpp src/peer.cpp)
 target_link_libraries(csgm_eval PUBLIC csgm_io opencv_calib3d nlohmann_json::nlohmann_json)
 
 add_library(csgm_cli STATIC src/config.cpp src/engines.cpp src/report.cpp src/verify.cpp src/cmd_run.cpp src/cmd_eval.cpp
-                            src/cmd_compare.cpp src/app.cpp src/plan.cpp src/refine_step.cpp)
+                            src/cmd_compare.cpp src/cmd_configs.cpp src/cmd_options.cpp src/app.cpp src/plan.cpp src/refine_step.cpp)
 target_link_libraries(csgm_cli PUBLIC csgm_eval csgm_model csgm_refine CLI11::CLI11 tomlplusplus::tomlplusplus Threads::Threads)
 
 add_library(csgm_rtl_harness INTERFACE)

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cmd_options.hpp"
 #include "csgm/sim/commands.hpp"
 #include "csgm/sim/config.hpp"
 #include "csgm/sim/io.hpp"
@@ -81,26 +82,15 @@ int cmd_compare(const CompareOptions& o) {
     const ResolvedConfig rc = resolve_config(o.p.config, o.p.sets);
     const RefineSetup rs = resolve_refine(o.p.refine, o.p.refine_sets);
     auto engine = open_engine(o.p.engine, *rc.cfg);
-    std::vector<PlannedPair> plan;
-    if (dataset) {
-      plan = plan_dataset(rc, o.data, o.p.scale);
-    } else {
-      PairSpec s;
-      s.name = o.left;
-      s.left = o.left;
-      s.right = o.right;
-      s.gt = o.gt;
-      s.gt_scale = o.gt_scale;
-      s.masks = name_masks(o.masks);
-      s.scale = o.p.scale;
-      plan.push_back(plan_single(rc, s));
-    }
-    std::unique_ptr<StagedDir> dir;
-    if (!o.out.empty()) {
-      dir = std::make_unique<StagedDir>(o.out);
-      dir->protect(plan_inputs(plan));
-    }
-    if (!o.json.empty()) check_writable_file(o.json, "--json");
+    PairSpec single;
+    single.name = single.left = o.left;
+    single.right = o.right;
+    single.gt = o.gt;
+    single.gt_scale = o.gt_scale;
+    single.masks = name_masks(o.masks);
+    single.scale = o.p.scale;
+    const std::vector<PlannedPair> plan = plan_pairs(rc, o.data, single);
+    const std::unique_ptr<StagedDir> dir = open_outputs(o.out, o.json, plan);
     cv::setNumThreads(1);
 
     std::vector<CompareResult> res(plan.size());
@@ -208,12 +198,7 @@ int cmd_compare(const CompareOptions& o) {
     std::cout << os.str();
 
     // ---- files
-    nlohmann::ordered_json j;
-    j["tool"] = "csgm compare";
-    nlohmann::ordered_json cj = config_json(*rc.cfg);
-    cj["source"] = rc.source;
-    j["config"] = cj;
-    j["engine"] = engine->kind();
+    nlohmann::ordered_json j = report_head("csgm compare", rc, *engine);
     nlohmann::ordered_json oc;
     oc["version"] = CV_VERSION;
     oc["mode"] = o.cv.mode;
@@ -275,24 +260,34 @@ int cmd_compare(const CompareOptions& o) {
       }
     }
     j["pairs"] = pairs;
-    if (engine->kind() != "model") j["verification"] = verification_summary_json(res, [](const CompareResult& r) -> const Verification& { return r.frame.verify; });
+    add_verification_summary(j, res, engine->kind());
     if (!ours_all.empty()) {
       j["mean"] = {{"csgm", mean_json(mean_of(ours_all))}, {"opencv", mean_json(mean_of(cv_all))}};
     }
     j["total_ms"] = {{"csgm", sum_o}, {"opencv", sum_c}, {"ratio", num(sum_o / sum_c)}};
-    if (dir) {
-      dir->write_text("compare.json", j.dump(2) + "\n");
-      dir->commit();
-      std::cout << "maps and error pictures: " << dir->out().string() << "\n";
-    }
-    if (!o.json.empty()) {
-      write_file_atomic(o.json, j.dump(2) + "\n");
-      std::cout << "report: " << o.json << "\n";
-    }
-    return verification_exit(res, [](const CompareResult& r) -> const Verification& { return r.frame.verify; }, engine->kind());
+    write_report(j, dir.get(), "compare.json", "maps and error pictures", o.json);
+    return exit_code(res, engine->kind());
   } catch (const std::exception& e) {
     return report_error(e);
   }
+}
+
+Subcommand add_compare(CLI::App& app) {
+  auto o = std::make_shared<CompareOptions>();
+  CLI::App* cmp = app.add_subcommand(
+      "compare", "Run this pipeline and OpenCV StereoSGBM on the same pairs: quality per mask and time per frame side by side");
+  cmp->add_option("-l,--left", o->left, "Pair mode: left image")->type_name("FILE");
+  cmp->add_option("-r,--right", o->right, "Pair mode: right image")->type_name("FILE");
+  add_gt_options(cmp, o->gt, o->gt_scale, o->masks);
+  cmp->add_option("-d,--data", o->data, "Dataset mode: every pair below DIR (as in eval)")->type_name("DIR");
+  cmp->add_option("-n,--repeat", o->repeat, "Runs per frame and side; the median time is reported")->capture_default_str();
+  cmp->add_option("-o,--out", o->out, "Write per pair: both maps, colour pictures and error pictures")->type_name("DIR");
+  cmp->add_option("--json", o->json, "Write both sides' figures, times and ratios as JSON")->type_name("FILE");
+  cmp->add_option("--error-threshold", o->error_threshold, "Error picture: bad means |d - gt| above this (px)")
+      ->capture_default_str();
+  add_pipeline_options(cmp, o->p);
+  add_sgbm_options(cmp, o->cv);
+  return {cmp, [o] { return cmd_compare(*o); }};
 }
 
 }  // namespace csgm::sim

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cmd_options.hpp"
 #include "csgm/sim/commands.hpp"
 #include "csgm/sim/config.hpp"
 #include "csgm/sim/io.hpp"
@@ -110,20 +111,14 @@ int cmd_eval(const EvalOptions& o) {
     }
     const ResolvedConfig rc = resolve_config(o.p.config, o.p.sets);
     auto engine = open_engine(o.p.engine, *rc.cfg);
-    std::vector<PlannedPair> plan;
-    if (dataset) {
-      plan = plan_dataset(rc, o.data, o.p.scale);
-    } else {
-      PairSpec s;
-      s.name = o.left;
-      s.left = o.left;
-      s.right = o.right;
-      s.gt = o.gt;
-      s.gt_scale = o.gt_scale;
-      s.masks = name_masks(o.masks);
-      s.scale = o.p.scale;
-      plan.push_back(plan_single(rc, s));
-    }
+    PairSpec single;
+    single.name = single.left = o.left;
+    single.right = o.right;
+    single.gt = o.gt;
+    single.gt_scale = o.gt_scale;
+    single.masks = name_masks(o.masks);
+    single.scale = o.p.scale;
+    const std::vector<PlannedPair> plan = plan_pairs(rc, o.data, single);
     if (o.dry_run) {
       std::cout << "configuration '" << rc.cfg->name << "', " << plan.size() << " pairs below " << o.data << ":\n";
       size_t pw = 4;
@@ -144,12 +139,7 @@ int cmd_eval(const EvalOptions& o) {
       }
       return kExitOk;
     }
-    std::unique_ptr<StagedDir> dir;
-    if (!o.out.empty()) {
-      dir = std::make_unique<StagedDir>(o.out);
-      dir->protect(plan_inputs(plan));
-    }
-    if (!o.json.empty()) check_writable_file(o.json, "--json");
+    const std::unique_ptr<StagedDir> dir = open_outputs(o.out, o.json, plan);
 
     // run (optionally in parallel: one engine per worker; timing figures are then not single-threaded)
     std::vector<PairResult> res(plan.size());
@@ -208,12 +198,7 @@ int cmd_eval(const EvalOptions& o) {
                                               : std::string()) +
                                        (dataset ? ", " + std::to_string(plan.size()) + " pairs below " + o.data : ""));
 
-    nlohmann::ordered_json j;
-    j["tool"] = "csgm eval";
-    nlohmann::ordered_json cj = config_json(*rc.cfg);
-    cj["source"] = rc.source;
-    j["config"] = cj;
-    j["engine"] = engine->kind();
+    nlohmann::ordered_json j = report_head("csgm eval", rc, *engine);
     if (dataset) j["data"] = o.data;
     j["threads"] = workers;
     j["scale"] = o.p.scale;
@@ -248,7 +233,7 @@ int cmd_eval(const EvalOptions& o) {
       }
     }
     j["pairs"] = pairs;
-    if (engine->kind() != "model") j["verification"] = verification_summary_json(res, [](const PairResult& r) -> const Verification& { return r.frame.verify; });
+    add_verification_summary(j, res, engine->kind());
     if (rs.on) {
       double ms = 0, pipe = 0;
       for (const auto& r : res) ms += r.refine.ms, pipe += r.total_ms;
@@ -263,19 +248,41 @@ int cmd_eval(const EvalOptions& o) {
     for (const auto& row : all)
       if (!by_mask.contains(row.mask)) by_mask[row.mask] = mean_json(mean_of(all, row.mask));
     j["mean_by_mask"] = by_mask;
-    if (dir) {
-      dir->write_text("eval.json", j.dump(2) + "\n");
-      dir->commit();
-      std::cout << "error pictures and disparity maps: " << dir->out().string() << "\n";
-    }
-    if (!o.json.empty()) {
-      write_file_atomic(o.json, j.dump(2) + "\n");
-      std::cout << "report: " << o.json << "\n";
-    }
-    return verification_exit(res, [](const PairResult& r) -> const Verification& { return r.frame.verify; }, engine->kind());
+    write_report(j, dir.get(), "eval.json", "error pictures and disparity maps", o.json);
+    return exit_code(res, engine->kind());
   } catch (const std::exception& e) {
     return report_error(e);
   }
+}
+
+Subcommand add_eval(CLI::App& app) {
+  auto o = std::make_shared<EvalOptions>();
+  CLI::App* ev = app.add_subcommand(
+      "eval",
+      "Score disparity maps against ground truth: a pair (--left --right --gt, or --disp --gt) or every pair below --data");
+  ev->add_option("-l,--left", o->left, "Pair mode: left image (with --disp: only the background of the error picture)")
+      ->type_name("FILE");
+  ev->add_option("-r,--right", o->right, "Pair mode: right image")->type_name("FILE");
+  add_gt_options(ev, o->gt, o->gt_scale, o->masks);
+  ev->add_option("--disp", o->disp, "Pair mode: score this existing map instead of running: PFM (+inf invalid) or PNG (0 invalid)")
+      ->type_name("FILE");
+  ev->add_option("--disp-scale", o->disp_scale, "Scale of a --disp PNG (default 256 for 16-bit = KITTI, 1 for 8-bit)")
+      ->type_name("S")
+      ->check(CLI::PositiveNumber);
+  ev->add_option("-d,--data", o->data,
+                 "Dataset mode: every folder below DIR with an info.txt (gt_scale, max_gt_disparity) holding left.png, "
+                 "right.png, gt.png and optional nonocc.png all.png disc.png")
+      ->type_name("DIR");
+  ev->add_option("-j,--threads", o->threads, "Dataset mode: pairs run in parallel (times are then not single-threaded)")
+      ->capture_default_str();
+  ev->add_flag("--dry-run", o->dry_run, "Dataset mode: list the pairs, sizes and num_disp found, run nothing");
+  ev->add_option("-o,--out", o->out, "Write per pair: error.png (bad red, invalid blue, unknown GT black) and the maps")
+      ->type_name("DIR");
+  ev->add_option("--json", o->json, "Write the per-pair, per-mask figures and the means as JSON")->type_name("FILE");
+  ev->add_option("--error-threshold", o->error_threshold, "Error picture: bad means |d - gt| above this (px)")
+      ->capture_default_str();
+  add_pipeline_options(ev, o->p);
+  return {ev, [o] { return cmd_eval(*o); }};
 }
 
 }  // namespace csgm::sim

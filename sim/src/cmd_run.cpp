@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cmd_options.hpp"
 #include "csgm/sim/commands.hpp"
 #include "csgm/sim/config.hpp"
 #include "csgm/sim/io.hpp"
@@ -176,6 +177,33 @@ int cmd_run(const RunOptions& o) {
   } catch (const std::exception& e) {
     return report_error(e);
   }
+}
+
+Subcommand add_run(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand("run", "Run one stereo pair through the pipeline and write the maps and run.json");
+  run->add_option("-l,--left", o->left, "Left (reference) image: PNG/JPEG/..., 8 or 16 bit, grey or colour")
+      ->type_name("FILE")
+      ->required();
+  run->add_option("-r,--right", o->right, "Right image, same size as the left")->type_name("FILE")->required();
+  run->add_option("-o,--out", o->out,
+                  "Output folder (created; written only when the run succeeded): disparity.pfm, disparity.png, "
+                  "disparity_color.png, disparity_unfilled.pfm, confidence.png, run.json [, error.png, left/right/gt.png "
+                  "with --scale]")
+      ->type_name("DIR")
+      ->required();
+  add_pipeline_options(run, o->p);
+  add_gt_options(run, o->gt, o->gt_scale, o->masks);
+  run->add_option("--error-threshold", o->error_threshold, "Error picture: bad means |d - gt| above this (px)")
+      ->capture_default_str();
+  run->add_option("--trace", o->trace,
+                  "Waveform of the run (engine rtl): an FST file, written as the simulation goes (view with gtkwave)")
+      ->type_name("FILE.fst");
+  run->add_option("--stalls", o->stalls,
+                  "Random stalls (engine rtl): probability of an idle input cycle and of output backpressure per cycle, "
+                  "each in [0, 1), e.g. 0.2,0.3")
+      ->type_name("IDLE,BACKPRESSURE");
+  return {run, [o] { return cmd_run(*o); }};
 }
 
 }  // namespace csgm::sim
