@@ -17,12 +17,7 @@ class ModelEngineImpl final : public Engine {
   std::string kind() const override { return "model"; }
 
   FrameResult run(const GreyPair& p, const Runtime& rt) override {
-    const std::string err = validate(info_, rt);
-    if (!err.empty()) throw std::invalid_argument(err);
-    if (rt.width != p.width || rt.height != p.height)
-      throw std::invalid_argument("runtime width/height differ from the image size");
-    const size_t n = static_cast<size_t>(p.width) * p.height;
-    if (p.left.size() != n || p.right.size() != n) throw std::invalid_argument("image buffers do not match width*height");
+    const size_t n = check_run_input(info_, p, rt);
     stream<PixelBeat>& in = in_;
     in.reserve(n);
     for (int y = 0; y < p.height; ++y)

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,18 @@ class Engine {
  protected:
   std::function<void(double)> progress_;
 };
+
+/// The checks every engine's run() makes first: rt valid for the configuration (validate()), the
+/// images of the size rt gives.  Throws std::invalid_argument; returns the pixel count.
+inline size_t check_run_input(const ConfigInfo& cfg, const GreyPair& p, const Runtime& rt) {
+  const std::string err = validate(cfg, rt);
+  if (!err.empty()) throw std::invalid_argument(err);
+  if (rt.width != p.width || rt.height != p.height)
+    throw std::invalid_argument("runtime width/height differ from the image size");
+  const size_t n = static_cast<size_t>(p.width) * p.height;
+  if (p.left.size() != n || p.right.size() != n) throw std::invalid_argument("image buffers do not match width*height");
+  return n;
+}
 
 /// The streaming model of a configuration; nullptr if there is no such configuration.
 std::unique_ptr<Engine> make_model_engine(const std::string& config_name);
