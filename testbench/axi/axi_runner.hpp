@@ -1,6 +1,7 @@
-// csgm_axi_top under test: the AXI4-Lite master model, the AXI4-Stream source and sink of the RTL
-// tests (random idle cycles / backpressure), the interrupt line watched, and the C driver
-// (sw/csgm_driver.c) bound to the master through its register-access functions.
+// csgm_axi_top under test: the AXI4-Lite master model, the AXI4-Stream source and sink of the
+// harness (axis_source / axis_sink of sim/harness/top_runner.hpp: random idle cycles and
+// backpressure), the interrupt line watched, and the C driver (sw/csgm_driver.c) bound to the
+// master through its register-access functions.
 #pragma once
 
 #include <cstdint>
@@ -8,8 +9,8 @@
 
 #include "axil_master.hpp"
 #include "csgm_driver.h"
-#include "top_runner.hpp"
 #include "test_trace.hpp"
+#include "top_runner.hpp"
 
 namespace csgm::rtl {
 
@@ -19,10 +20,8 @@ class AxiRunner {
   AxiRunner(uint64_t seed, const Stalls& stalls, double axil_wait)
       : drv(trace_file_from_env()),
         axil(drv, seed + 7, axil_wait),
-        src([this](bool v, const AxisIn& b) { put(v, b); }, [this] { return drv->s_axis_tready != 0; }, seed,
-            stalls.idle),
-        sink([this](bool r) { drv->m_axis_tready = r; }, [this](AxisOut& o) { return get(o); }, seed + 1,
-             stalls.backpressure) {
+        src(axis_source(drv, seed, stalls.idle)),
+        sink(axis_sink(drv, seed + 1, stalls.backpressure)) {
     drv.on_drive([this] {
       src.drive();
       sink.drive();
@@ -78,21 +77,6 @@ class AxiRunner {
   static void wr(void* ctx, uint32_t off, uint32_t v) {
     auto* r = static_cast<AxiRunner*>(ctx);
     if (r->axil.write(off, v) != 0) ++r->axil_bad_resp;
-  }
-  void put(bool v, const AxisIn& b) {
-    drv->s_axis_tvalid = v;
-    drv->s_axis_tdata = static_cast<uint16_t>(b.left | (b.right << 8));
-    drv->s_axis_tuser = b.sof;
-    drv->s_axis_tlast = b.eol;
-  }
-  bool get(AxisOut& o) {
-    o.disp = drv->m_axis_tdata;
-    o.sof = drv->m_axis_tuser & 1;
-    o.unfilled = static_cast<uint16_t>((drv->m_axis_tuser >> 1) & 0xFFFF);
-    o.conf = static_cast<uint8_t>((drv->m_axis_tuser >> 17) & 0xFF);
-    o.eol = drv->m_axis_tlast;
-    o.cycle = drv.cycles();
-    return drv->m_axis_tvalid != 0;
   }
   bool irq_prev_ = false;
 };

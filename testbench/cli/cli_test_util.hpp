@@ -73,9 +73,11 @@ class TempDir {
   fs::path path_;
 };
 
-/// Runs bin/csgm with the arguments; stdout and stderr captured through files in `tmp`.
-inline CmdResult run_csgm(const std::vector<std::string>& args, const fs::path& tmp) {
-  std::string cmd = shell_quote(csgm_binary().string());
+/// Runs `binary` with the arguments, after the environment assignments `env` ("" or "K=V ...");
+/// stdout and stderr captured through files in `tmp`.
+inline CmdResult run_binary(const fs::path& binary, const std::vector<std::string>& args, const fs::path& tmp,
+                            const std::string& env = "") {
+  std::string cmd = (env.empty() ? "" : env + " ") + shell_quote(binary.string());
   for (const auto& a : args) cmd += " " + shell_quote(a);
   const fs::path o = tmp / ".stdout", e = tmp / ".stderr";
   cmd += " >" + shell_quote(o.string()) + " 2>" + shell_quote(e.string()) + " </dev/null";
@@ -87,6 +89,11 @@ inline CmdResult run_csgm(const std::vector<std::string>& args, const fs::path& 
   fs::remove(o);
   fs::remove(e);
   return r;
+}
+
+/// Runs bin/csgm with the arguments (run_binary).
+inline CmdResult run_csgm(const std::vector<std::string>& args, const fs::path& tmp) {
+  return run_binary(csgm_binary(), args, tmp);
 }
 
 /// Textured synthetic pair: right = left shifted by `shift` columns (left border replicated).

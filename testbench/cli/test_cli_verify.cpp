@@ -15,18 +15,7 @@ namespace {
 fs::path fault_binary() { return fs::path(CSGM_BINARY_DIR) / "bin" / "csgm_fault"; }
 
 CmdResult run_fault(const std::string& env, const std::vector<std::string>& args, const fs::path& tmp) {
-  std::string cmd = env + " " + shell_quote(fault_binary().string());
-  for (const auto& a : args) cmd += " " + shell_quote(a);
-  const fs::path o = tmp / ".stdout", e = tmp / ".stderr";
-  cmd += " >" + shell_quote(o.string()) + " 2>" + shell_quote(e.string()) + " </dev/null";
-  const int st = std::system(cmd.c_str());
-  CmdResult r;
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
-  r.out = slurp(o);
-  r.err = slurp(e);
-  fs::remove(o);
-  fs::remove(e);
-  return r;
+  return run_binary(fault_binary(), args, tmp, env);
 }
 
 std::vector<std::string> checked_engines() {

@@ -8,6 +8,7 @@
 #include "model_frames.hpp"
 #include "scoreboard.hpp"
 #include "stage_bench.hpp"
+#include "stage_test.hpp"
 #include "test_images.hpp"
 
 namespace {
@@ -26,7 +27,7 @@ struct OutBeat {
 };
 
 // OddWidth: 19 rows = two full 8-row stripes and a short one of 3
-const SizeCase kSizes[] = {{"Tiny", Cfg::CensusW, Cfg::CensusH}, {"OddWidth", 37, 19}, {"MaxWidth", Cfg::MaxWidth, Cfg::MaxHeight}};
+const auto kSizes = stage_sizes<Cfg>();
 
 using Bench = StageBench<Top, InBeat, OutBeat>;
 
@@ -86,12 +87,9 @@ void compare(Scoreboard& sb, const ModelFrame<Cfg>& m, const std::vector<OutBeat
   }
 }
 
-class AggregateRtl : public ::testing::TestWithParam<std::tuple<Stalls, SizeCase>> {};
+class AggregateRtl : public StageTest {};
 
 TEST_P(AggregateRtl, MatchesModel) {
-  const Stalls st = std::get<0>(GetParam());
-  const SizeCase sz = std::get<1>(GetParam());
-  const uint64_t seed = csgm::test::seed();
   Bench tb = make_bench(seed, st);
   tb.drv.reset();
   // frames 0, 1 back to back with the defaults; frame 2 after a reconfiguration (other size,
@@ -129,10 +127,7 @@ TEST_P(AggregateRtl, MatchesModel) {
   EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
 }
 
-INSTANTIATE_TEST_SUITE_P(Small, AggregateRtl,
-                         ::testing::Combine(::testing::Values(kNoStalls, kRandomIdle, kBackpressure, kBothStalls),
-                                            ::testing::ValuesIn(kSizes)),
-                         [](const auto& info) { return stall_size_name(info); });
+CSGM_STAGE_SUITE(AggregateRtl, kSizes);
 
 /// The backward pass runs while the next stripe streams in: without stalls the input is never held
 /// (one pixel per clock), also from one frame to the next, and the drain after the last frame is

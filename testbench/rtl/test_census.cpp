@@ -8,6 +8,7 @@
 #include "csgm/census.hpp"
 #include "csgm_test_env.hpp"
 #include "scoreboard.hpp"
+#include "stage_test.hpp"
 #include "stream.hpp"
 #include "test_images.hpp"
 #include "test_trace.hpp"
@@ -27,8 +28,7 @@ struct OutBeat {
   int grey = 0, flags = 0;
 };
 
-const SizeCase kSizes[] = {
-    {"Tiny", Cfg::CensusW, Cfg::CensusH}, {"OddWidth", 37, 19}, {"MaxWidth", Cfg::MaxWidth, Cfg::MaxHeight}};
+const auto kSizes = stage_sizes<Cfg>();
 
 /// Expected census tokens of one frame from the model stage.
 std::vector<csgm::CensusTok> model_census(const csgm::GreyPair& p) {
@@ -52,12 +52,9 @@ std::vector<csgm::CensusTok> model_census(const csgm::GreyPair& p) {
   return v;
 }
 
-class CensusRtl : public ::testing::TestWithParam<std::tuple<Stalls, SizeCase>> {};
+class CensusRtl : public StageTest {};
 
 TEST_P(CensusRtl, MatchesModel) {
-  const Stalls st = std::get<0>(GetParam());
-  const SizeCase sz = std::get<1>(GetParam());
-  const uint64_t seed = csgm::test::seed();
   TestDriver<Top> drv;
   StreamSource<InBeat> src(
       [&](bool v, const InBeat& b) {
@@ -128,10 +125,7 @@ TEST_P(CensusRtl, MatchesModel) {
   EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
 }
 
-INSTANTIATE_TEST_SUITE_P(Small, CensusRtl,
-                         ::testing::Combine(::testing::Values(kNoStalls, kRandomIdle, kBackpressure, kBothStalls),
-                                            ::testing::ValuesIn(kSizes)),
-                         [](const auto& info) { return stall_size_name(info); });
+CSGM_STAGE_SUITE(CensusRtl, kSizes);
 
 /// Throughput: without stalls a frame takes w*h beats plus the flush (Ry rows + Rx), one pixel per
 /// clock inside the frame.

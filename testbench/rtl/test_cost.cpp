@@ -10,6 +10,7 @@
 #include "csgm_test_env.hpp"
 #include "scoreboard.hpp"
 #include "stage_bench.hpp"
+#include "stage_test.hpp"
 #include "test_images.hpp"
 
 namespace {
@@ -27,14 +28,11 @@ struct OutBeat {
   int grey = 0, flags = 0;
 };
 
-const SizeCase kSizes[] = {{"Tiny", Cfg::CensusW, Cfg::CensusH}, {"OddWidth", 37, 19}, {"MaxWidth", Cfg::MaxWidth, 12}};
+const auto kSizes = stage_sizes<Cfg>(12);
 
-class CostRtl : public ::testing::TestWithParam<std::tuple<Stalls, SizeCase>> {};
+class CostRtl : public StageTest {};
 
 TEST_P(CostRtl, MatchesModel) {
-  const Stalls st = std::get<0>(GetParam());
-  const SizeCase sz = std::get<1>(GetParam());
-  const uint64_t seed = csgm::test::seed();
   StageBench<Top, InBeat, OutBeat> tb(
       [](Top& t, bool v, const InBeat& b) {
         t.in_valid_i = v;
@@ -115,10 +113,7 @@ TEST_P(CostRtl, MatchesModel) {
   EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
 }
 
-INSTANTIATE_TEST_SUITE_P(Small, CostRtl,
-                         ::testing::Combine(::testing::Values(kNoStalls, kRandomIdle, kBackpressure, kBothStalls),
-                                            ::testing::ValuesIn(kSizes)),
-                         [](const auto& info) { return stall_size_name(info); });
+CSGM_STAGE_SUITE(CostRtl, kSizes);
 
 /// docs/fixed_point.md s3: where x - d < 0 the right word of column 0 is used.
 TEST(CostRtlRules, LeftBorderClampsRightColumn) {

@@ -5,6 +5,7 @@
 #include "csgm_test_env.hpp"
 #include "frame_runner.hpp"
 #include "stage_bench.hpp"
+#include "stage_test.hpp"
 
 namespace {
 
@@ -39,13 +40,10 @@ Bench make_bench(uint64_t seed, const Stalls& st) {
       seed, st);
 }
 
-const SizeCase kSizes[] = {{"Tiny", Cfg::CensusW, Cfg::CensusH}, {"OddWidth", 37, 19}, {"MaxWidth", Cfg::MaxWidth, Cfg::MaxHeight}};
-class FillRtl : public ::testing::TestWithParam<std::tuple<Stalls, SizeCase>> {};
+const auto kSizes = stage_sizes<Cfg>();
+class FillRtl : public StageTest {};
 
 TEST_P(FillRtl, MatchesModel) {
-  const Stalls st = std::get<0>(GetParam());
-  const SizeCase sz = std::get<1>(GetParam());
-  const uint64_t seed = csgm::test::seed();
   Bench tb = make_bench(seed, st);
   auto frames = three_model_frames<Cfg>(sz.w, sz.h, seed);
   using F = ModelFrame<Cfg>;
@@ -78,10 +76,7 @@ TEST_P(FillRtl, MatchesModel) {
   EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
 }
 
-INSTANTIATE_TEST_SUITE_P(Small, FillRtl,
-                         ::testing::Combine(::testing::Values(kNoStalls, kRandomIdle, kBackpressure, kBothStalls),
-                                            ::testing::ValuesIn(kSizes)),
-                         [](const auto& info) { return stall_size_name(info); });
+CSGM_STAGE_SUITE(FillRtl, kSizes);
 
 /// docs/fixed_point.md s9 by hand: a row with invalid runs at both ends and inside, and a row
 /// without any valid pixel.

@@ -6,6 +6,7 @@
 #include "csgm_test_env.hpp"
 #include "frame_runner.hpp"
 #include "stage_bench.hpp"
+#include "stage_test.hpp"
 
 namespace {
 
@@ -44,13 +45,10 @@ Bench make_bench(uint64_t seed, const Stalls& st) {
       seed, st);
 }
 
-const SizeCase kSizes[] = {{"Tiny", Cfg::CensusW, Cfg::CensusH}, {"OddWidth", 37, 19}, {"MaxWidth", Cfg::MaxWidth, Cfg::MaxHeight}};
-class LrCheckRtl : public ::testing::TestWithParam<std::tuple<Stalls, SizeCase>> {};
+const auto kSizes = stage_sizes<Cfg>();
+class LrCheckRtl : public StageTest {};
 
 TEST_P(LrCheckRtl, MatchesModel) {
-  const Stalls st = std::get<0>(GetParam());
-  const SizeCase sz = std::get<1>(GetParam());
-  const uint64_t seed = csgm::test::seed();
   Bench tb = make_bench(seed, st);
   auto frames = three_model_frames<Cfg>(sz.w, sz.h, seed);
   using F = ModelFrame<Cfg>;
@@ -94,9 +92,6 @@ TEST_P(LrCheckRtl, MatchesModel) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Small, LrCheckRtl,
-                         ::testing::Combine(::testing::Values(kNoStalls, kRandomIdle, kBackpressure, kBothStalls),
-                                            ::testing::ValuesIn(kSizes)),
-                         [](const auto& info) { return stall_size_name(info); });
+CSGM_STAGE_SUITE(LrCheckRtl, kSizes);
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "csgm_test_env.hpp"
 #include "frame_runner.hpp"
 #include "pipeline_check.hpp"
+#include "stage_test.hpp"
 
 namespace {
 
@@ -15,14 +16,11 @@ using Top = Vcsgm_top_small;
 using namespace csgm::rtl;
 using Runner = TestTopRunner<Cfg, Top>;
 
-const SizeCase kSizes[] = {{"Tiny", Cfg::CensusW, Cfg::CensusH}, {"OddWidth", 37, 19}, {"MaxWidth", Cfg::MaxWidth, Cfg::MaxHeight}};
+const auto kSizes = stage_sizes<Cfg>();
 
-class PipelineRtl : public ::testing::TestWithParam<std::tuple<Stalls, SizeCase>> {};
+class PipelineRtl : public StageTest {};
 
 TEST_P(PipelineRtl, RandomFramesMatchModel) {
-  const Stalls st = std::get<0>(GetParam());
-  const SizeCase sz = std::get<1>(GetParam());
-  const uint64_t seed = csgm::test::seed();
   Runner r(seed, st);
   r.reset();
   // frames 0, 1 back to back with the defaults, frame 2 with other values (and size)
@@ -51,10 +49,7 @@ TEST_P(PipelineRtl, RandomFramesMatchModel) {
   EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
 }
 
-INSTANTIATE_TEST_SUITE_P(Small, PipelineRtl,
-                         ::testing::Combine(::testing::Values(kNoStalls, kRandomIdle, kBackpressure, kBothStalls),
-                                            ::testing::ValuesIn(kSizes)),
-                         [](const auto& info) { return stall_size_name(info); });
+CSGM_STAGE_SUITE(PipelineRtl, kSizes);
 
 /// Runtime values swept frame after frame: every switch on and off, several disparity counts.
 TEST(PipelineRtlParams, BackToBackWithDifferentValues) {

@@ -5,6 +5,7 @@
 #include "csgm_test_env.hpp"
 #include "frame_runner.hpp"
 #include "stage_bench.hpp"
+#include "stage_test.hpp"
 
 namespace {
 
@@ -18,13 +19,10 @@ struct InBeat {
 using OutBeat = InBeat;
 using Bench = StageBench<Top, InBeat, OutBeat>;
 
-const SizeCase kSizes[] = {{"Tiny", Cfg::CensusW, Cfg::CensusH}, {"OddWidth", 37, 19}, {"MaxWidth", Cfg::MaxWidth, Cfg::MaxHeight}};
-class ReorderRtl : public ::testing::TestWithParam<std::tuple<Stalls, SizeCase>> {};
+const auto kSizes = stage_sizes<Cfg>();
+class ReorderRtl : public StageTest {};
 
 TEST_P(ReorderRtl, MatchesModel) {
-  const Stalls st = std::get<0>(GetParam());
-  const SizeCase sz = std::get<1>(GetParam());
-  const uint64_t seed = csgm::test::seed();
   Bench tb(
       [](Top& t, bool v, const InBeat& b) {
         t.in_valid_i = v;
@@ -68,9 +66,6 @@ TEST_P(ReorderRtl, MatchesModel) {
   EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
 }
 
-INSTANTIATE_TEST_SUITE_P(Small, ReorderRtl,
-                         ::testing::Combine(::testing::Values(kNoStalls, kRandomIdle, kBackpressure, kBothStalls),
-                                            ::testing::ValuesIn(kSizes)),
-                         [](const auto& info) { return stall_size_name(info); });
+CSGM_STAGE_SUITE(ReorderRtl, kSizes);
 
 }  // namespace

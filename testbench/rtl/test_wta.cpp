@@ -7,6 +7,7 @@
 #include "csgm_test_env.hpp"
 #include "frame_runner.hpp"
 #include "stage_bench.hpp"
+#include "stage_test.hpp"
 
 namespace {
 
@@ -52,13 +53,10 @@ void set_cfg(Bench& tb, const csgm::Runtime& rt) {
   tb.drv->subpixel_i = rt.subpixel;
 }
 
-const SizeCase kSizes[] = {{"Tiny", Cfg::CensusW, Cfg::CensusH}, {"OddWidth", 37, 19}, {"MaxWidth", Cfg::MaxWidth, Cfg::MaxHeight}};
-class WtaRtl : public ::testing::TestWithParam<std::tuple<Stalls, SizeCase>> {};
+const auto kSizes = stage_sizes<Cfg>();
+class WtaRtl : public StageTest {};
 
 TEST_P(WtaRtl, MatchesModel) {
-  const Stalls st = std::get<0>(GetParam());
-  const SizeCase sz = std::get<1>(GetParam());
-  const uint64_t seed = csgm::test::seed();
   Bench tb = make_bench(seed, st);
   const auto frames = three_model_frames<Cfg>(sz.w, sz.h, seed);
   using F = ModelFrame<Cfg>;
@@ -92,10 +90,7 @@ TEST_P(WtaRtl, MatchesModel) {
   EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
 }
 
-INSTANTIATE_TEST_SUITE_P(Small, WtaRtl,
-                         ::testing::Combine(::testing::Values(kNoStalls, kRandomIdle, kBackpressure, kBothStalls),
-                                            ::testing::ValuesIn(kSizes)),
-                         [](const auto& info) { return stall_size_name(info); });
+CSGM_STAGE_SUITE(WtaRtl, kSizes);
 
 /// Directed vectors: one beat per vector, RTL against csgm::wta_pixel.
 class WtaRtlRules : public ::testing::Test {
