@@ -7,10 +7,11 @@
 #include "bits.hpp"
 #include "csgm/census.hpp"
 #include "csgm_test_env.hpp"
-#include "rtl_driver.hpp"
 #include "scoreboard.hpp"
+#include "stage_test.hpp"
 #include "stream.hpp"
 #include "test_images.hpp"
+#include "test_trace.hpp"
 
 namespace {
 
@@ -27,8 +28,7 @@ struct OutBeat {
   int grey = 0, flags = 0;
 };
 
-const SizeCase kSizes[] = {
-    {"Tiny", Cfg::CensusW, Cfg::CensusH}, {"OddWidth", 37, 19}, {"MaxWidth", Cfg::MaxWidth, Cfg::MaxHeight}};
+const auto kSizes = stage_sizes<Cfg>();
 
 /// Expected census tokens of one frame from the model stage.
 std::vector<csgm::CensusTok> model_census(const csgm::GreyPair& p) {
@@ -52,13 +52,10 @@ std::vector<csgm::CensusTok> model_census(const csgm::GreyPair& p) {
   return v;
 }
 
-class CensusRtl : public ::testing::TestWithParam<std::tuple<Stalls, SizeCase>> {};
+class CensusRtl : public StageTest {};
 
 TEST_P(CensusRtl, MatchesModel) {
-  const Stalls st = std::get<0>(GetParam());
-  const SizeCase sz = std::get<1>(GetParam());
-  const uint64_t seed = csgm::test::seed();
-  Driver<Top> drv;
+  TestDriver<Top> drv;
   StreamSource<InBeat> src(
       [&](bool v, const InBeat& b) {
         drv->in_valid_i = v;
@@ -128,15 +125,12 @@ TEST_P(CensusRtl, MatchesModel) {
   EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
 }
 
-INSTANTIATE_TEST_SUITE_P(Small, CensusRtl,
-                         ::testing::Combine(::testing::Values(kNoStalls, kRandomIdle, kBackpressure, kBothStalls),
-                                            ::testing::ValuesIn(kSizes)),
-                         [](const auto& info) { return stall_size_name(info); });
+CSGM_STAGE_SUITE(CensusRtl, kSizes);
 
 /// Throughput: without stalls a frame takes w*h beats plus the flush (Ry rows + Rx), one pixel per
 /// clock inside the frame.
 TEST(CensusRtlTiming, OnePixelPerClock) {
-  Driver<Top> drv;
+  TestDriver<Top> drv;
   const int w = Cfg::MaxWidth, h = 16;
   drv->width_i = w;
   drv->height_i = h;

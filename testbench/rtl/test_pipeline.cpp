@@ -7,22 +7,20 @@
 #include "csgm_test_env.hpp"
 #include "frame_runner.hpp"
 #include "pipeline_check.hpp"
+#include "stage_test.hpp"
 
 namespace {
 
 using Cfg = csgm::params::Small;
 using Top = Vcsgm_top_small;
 using namespace csgm::rtl;
-using Runner = TopRunner<Cfg, Top>;
+using Runner = TestTopRunner<Cfg, Top>;
 
-const SizeCase kSizes[] = {{"Tiny", Cfg::CensusW, Cfg::CensusH}, {"OddWidth", 37, 19}, {"MaxWidth", Cfg::MaxWidth, Cfg::MaxHeight}};
+const auto kSizes = stage_sizes<Cfg>();
 
-class PipelineRtl : public ::testing::TestWithParam<std::tuple<Stalls, SizeCase>> {};
+class PipelineRtl : public StageTest {};
 
 TEST_P(PipelineRtl, RandomFramesMatchModel) {
-  const Stalls st = std::get<0>(GetParam());
-  const SizeCase sz = std::get<1>(GetParam());
-  const uint64_t seed = csgm::test::seed();
   Runner r(seed, st);
   r.reset();
   // frames 0, 1 back to back with the defaults, frame 2 with other values (and size)
@@ -47,14 +45,11 @@ TEST_P(PipelineRtl, RandomFramesMatchModel) {
   size_t k = 0;
   for (const auto& f : frames) check_frame(sb, f, r.out(), k);
   EXPECT_EQ(r.errors(), 0);
-  EXPECT_EQ(r.frames_done, 3u);
+  EXPECT_EQ(r.stats().frames_done, 3u);
   EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
 }
 
-INSTANTIATE_TEST_SUITE_P(Small, PipelineRtl,
-                         ::testing::Combine(::testing::Values(kNoStalls, kRandomIdle, kBackpressure, kBothStalls),
-                                            ::testing::ValuesIn(kSizes)),
-                         [](const auto& info) { return stall_size_name(info); });
+CSGM_STAGE_SUITE(PipelineRtl, kSizes);
 
 /// Runtime values swept frame after frame: every switch on and off, several disparity counts.
 TEST(PipelineRtlParams, BackToBackWithDifferentValues) {
@@ -198,9 +193,10 @@ TEST(PipelineRtlTiming, OnePixelPerClock) {
   const int n = 3;
   for (int i = 0; i < n; ++i) r.push(frame_beats(p));
   ASSERT_TRUE(r.run_to(static_cast<size_t>(n) * w * h));
-  ASSERT_EQ(r.sof_cycles.size(), static_cast<size_t>(n));
-  const double period = static_cast<double>(r.sof_cycles[n - 1] - r.sof_cycles[0]) / (n - 1);
-  const uint64_t latency = r.out()[0].cycle - r.sof_cycles[0];
+  const auto& sof = r.stats().sof_cycles;
+  ASSERT_EQ(sof.size(), static_cast<size_t>(n));
+  const double period = static_cast<double>(sof[n - 1] - sof[0]) / (n - 1);
+  const uint64_t latency = r.out()[0].cycle - sof[0];
   std::cout << "[ timing   ] " << w << "x" << h << ": frame period " << period << " cycles = " << period / (w * h)
             << " cycles/pixel; latency first in -> first out " << latency << " cycles ("
             << static_cast<double>(latency) / w << " rows)" << std::endl;
