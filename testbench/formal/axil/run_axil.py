@@ -84,7 +84,13 @@ def main():
     only = set(filter(None, args.only.split(",")))
     job, failures, t_all = "axil", 0, time.time()
 
-    props = [p for p in runner.names(job, rf.RTL, "P_") if not only or p in only]
+    all_names = runner.names(job, rf.RTL, "P_") + runner.names(job, rf.RTL, "C_", ("FV_COVER_AS_ASSERT",))
+    unknown = sorted(only - set(all_names))
+    if unknown:
+        print(f"error: --only names {', '.join(unknown)}: not a property or cover of fv_axil.sv",
+              file=sys.stderr)
+        return 2
+    props = [p for p in all_names if p.startswith("P_") and (not only or p in only)]
     if props:
         try:
             ok, why, dt = runner.check(job, props)
