@@ -95,6 +95,8 @@ module fv_axil #(
   reg [2:0] fv_w_n;    // write data taken and not answered (B)
   reg [3:0] fv_rq;     // expected SLVERR of the outstanding reads, bit 0 the oldest
   reg [3:0] fv_wq;     // expected SLVERR of the outstanding write addresses, bit 0 the oldest
+  reg [3:0] fv_iq;     // the outstanding reads of ID (0x00), bit 0 the oldest
+  reg [3:0] fv_vq;     // the outstanding reads of VERSION (0x04), bit 0 the oldest
   reg [2:0] fv_wait;   // cycles with a whole transaction outstanding and no response on offer
   wire [2:0] fv_rd_keep = fv_rd_n - {2'b0, fv_r};
   wire [2:0] fv_aw_keep = fv_aw_n - {2'b0, fv_b};
@@ -106,6 +108,8 @@ module fv_axil #(
       fv_w_n  <= 3'd0;
       fv_rq   <= 4'd0;
       fv_wq   <= 4'd0;
+      fv_iq   <= 4'd0;
+      fv_vq   <= 4'd0;
       fv_wait <= 3'd0;
     end else begin
       fv_rd_n <= fv_rd_keep + {2'b0, fv_ar};
@@ -113,6 +117,10 @@ module fv_axil #(
       fv_w_n  <= fv_w_n - {2'b0, fv_b} + {2'b0, fv_w};
       fv_rq   <= (fv_r ? fv_rq >> 1 : fv_rq) |
                  (fv_ar && fv_rd_err(s_axil_araddr) ? 4'd1 << fv_rd_keep[1:0] : 4'd0);
+      fv_iq   <= (fv_r ? fv_iq >> 1 : fv_iq) |
+                 (fv_ar && s_axil_araddr[6:2] == 5'd0 ? 4'd1 << fv_rd_keep[1:0] : 4'd0);
+      fv_vq   <= (fv_r ? fv_vq >> 1 : fv_vq) |
+                 (fv_ar && s_axil_araddr[6:2] == 5'd1 ? 4'd1 << fv_rd_keep[1:0] : 4'd0);
       fv_wq   <= (fv_b ? fv_wq >> 1 : fv_wq) |
                  (fv_aw && fv_wr_err(s_axil_awaddr) ? 4'd1 << fv_aw_keep[1:0] : 4'd0);
       fv_wait <= (fv_pending && !s_axil_bvalid && !s_axil_rvalid) ? fv_wait + 3'd1 : 3'd0;
@@ -135,6 +143,10 @@ module fv_axil #(
       // P_bresp, P_rresp: the response of the oldest outstanding request follows the map
       P_bresp: assert (!s_axil_bvalid || s_axil_bresp == (fv_wq[0] ? 2'b10 : 2'b00));
       P_rresp: assert (!s_axil_rvalid || s_axil_rresp == (fv_rq[0] ? 2'b10 : 2'b00));
+      // P_rdata_id: a read of ID returns 0x4353474D ("CSGM"), of VERSION 0x00000100 (1.0): the
+      // data reach the right request through the response buffer
+      P_rdata_id: assert (!s_axil_rvalid || ((!fv_iq[0] || s_axil_rdata == 32'h4353474D) &&
+                                             (!fv_vq[0] || s_axil_rdata == 32'h00000100)));
       // P_bound: outstanding requests per channel bounded (one in the acceptance register, two in
       // the response buffer), so the counters above never wrap
       P_bound: assert (fv_rd_n <= 3'd3 && fv_aw_n <= 3'd3 && fv_w_n <= 3'd3 &&
