@@ -19,7 +19,7 @@ set_tests_properties(Formal.framer.selftest Formal.out_stage Formal.out_stage.se
                      PROPERTIES LABELS "formal;rtl;full" TIMEOUT 1800 SKIP_RETURN_CODE 77)
 # AXI4-Lite slave side of csgm_axi_top (testbench/formal/axil, docs/formal.md "AXI4-Lite"): the
 # register block and glue with csgm_top free; 11 properties proved unbounded (ABC pdr) and 5
-# covers, about 30 s; the self-test's 14 mutations, about 60 s.  Both in the default set.
+# covers, 35 to 39 s; the self-test (14 mutations) 43 to 93 s under load 11.  Both in the default set.
 set(_fv_axil ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/axil/run_axil.py
              --gen-dir ${CSGM_GEN_DIR} --config small)
 add_test(NAME Formal.axil COMMAND ${_fv_axil} --out ${CMAKE_CURRENT_BINARY_DIR}/axil)
