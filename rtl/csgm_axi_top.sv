@@ -67,15 +67,21 @@ module csgm_axi_top #(
   csgm_regs_pkg::csgm_regs__in_t  hw_in;
   csgm_regs_pkg::csgm_regs__out_t hw_out;
 
+  // AXI A3.1.2: BVALID and RVALID low during reset.  The register block resets synchronously,
+  // so a response pending when reset comes would still be offered in the first reset cycle: the
+  // two VALIDs are gated with rst_ni (docs/formal.md, P_reset).
+  logic regs_bvalid, regs_rvalid;
   csgm_regs u_regs (
     .clk(clk_i), .rst_n(rst_ni),
     .s_axil_awready, .s_axil_awvalid, .s_axil_awaddr, .s_axil_awprot,
     .s_axil_wready, .s_axil_wvalid, .s_axil_wdata, .s_axil_wstrb,
-    .s_axil_bready, .s_axil_bvalid, .s_axil_bresp,
+    .s_axil_bready, .s_axil_bvalid(regs_bvalid), .s_axil_bresp,
     .s_axil_arready, .s_axil_arvalid, .s_axil_araddr, .s_axil_arprot,
-    .s_axil_rready, .s_axil_rvalid, .s_axil_rdata, .s_axil_rresp,
+    .s_axil_rready, .s_axil_rvalid(regs_rvalid), .s_axil_rdata, .s_axil_rresp,
     .hwif_in(hw_in), .hwif_out(hw_out)
   );
+  assign s_axil_bvalid = regs_bvalid && rst_ni;
+  assign s_axil_rvalid = regs_rvalid && rst_ni;
 
   // ---- soft reset: one cycle of csgm_top's synchronous reset, and this module's state ---------
   logic soft_rst_q, core_rst_n;

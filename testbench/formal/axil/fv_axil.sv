@@ -159,8 +159,8 @@ module fv_axil #(
                             (fv_aw_n != 3'd0 || s_axil_awready) &&
                             (fv_w_n != 3'd0 || s_axil_wready));
     end
-    // P_reset: no VALID in the cycle after a reset cycle (nor from the second reset cycle on)
-    if (fv_pv && !fv_rst_was)
+    // P_reset: no VALID during reset (AXI A3.1.2) nor in the cycle after a reset cycle
+    if (fv_pv && (!fv_rst_was || !rst_ni))
       P_reset: assert (!s_axil_bvalid && !s_axil_rvalid);
   end
 
