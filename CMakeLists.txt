@@ -45,12 +45,15 @@ set(CSGM_PARAMS_TOML ${CMAKE_SOURCE_DIR}/scripts/params/csgm_params.toml)
 set(CSGM_GEN_DIR ${CMAKE_BINARY_DIR}/generated)
 set(CSGM_GEN_SCRIPT ${CMAKE_SOURCE_DIR}/scripts/params/gen_params.py)
 # run once at configure time (so Verilator's configure-time pass sees the packages) ...
+# (rtl/csgm_pkg.sv: the RTL's shared constants, written as C++ into csgm_pkg.hpp)
+set(CSGM_RTL_PKG ${CMAKE_SOURCE_DIR}/rtl/csgm_pkg.sv)
 execute_process(COMMAND ${Python3_EXECUTABLE} ${CSGM_GEN_SCRIPT} --toml ${CSGM_PARAMS_TOML} --out ${CSGM_GEN_DIR}
+                        --rtl-pkg ${CSGM_RTL_PKG}
                 RESULT_VARIABLE _gen_rc)
 if(NOT _gen_rc EQUAL 0)
   message(FATAL_ERROR "parameter generation failed (see the message above)")
 endif()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CSGM_PARAMS_TOML} ${CSGM_GEN_SCRIPT})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CSGM_PARAMS_TOML} ${CSGM_GEN_SCRIPT} ${CSGM_RTL_PKG})
 include(${CSGM_GEN_DIR}/csgm_configs.cmake)
 message(STATUS "census-sgm configurations: ${CSGM_CONFIG_NAMES}")
 

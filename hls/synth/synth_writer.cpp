@@ -212,9 +212,10 @@ Result write_inputs(const Options& o) {
   // what the RTL does not cover
   if (!declares_module(rtl, o.rtl_top))
     r.notes.push_back("module " + o.rtl_top + " is not in the sources of rtl/csgm_top.f: the RTL flows (Vivado, Yosys, Verilator) need --rtl-top MODULE until it exists");
-  if (c->cost != "census") r.notes.push_back("cost = " + c->cost + ": the RTL implements the census cost only; the RTL flows are for census configurations");
-  if (c->num_paths != 8) r.notes.push_back("paths = " + std::to_string(c->num_paths) + ": the RTL implements 8 paths (it stops at elaboration)");
-  if (c->stripe_overlap != 0) r.notes.push_back("stripe_overlap = " + std::to_string(c->stripe_overlap) + ": the RTL implements stripe_overlap = 0 (it stops at elaboration)");
+  // the generated support table (gen_params.py ENGINE_LIMITS): the RTL stops at elaboration outside it
+  if (!c->rtl_unsupported.empty())
+    r.notes.push_back("configuration " + c->name + " is outside the RTL: " + c->rtl_unsupported +
+                      "; the RTL flows stop at elaboration, the HLS flow covers it");
 
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);

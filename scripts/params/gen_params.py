@@ -1,12 +1,18 @@
 #!/usr/bin/env python3
 """Generate the C++ header, SystemVerilog packages and tcl settings from csgm_params.toml.
 
-Usage: gen_params.py --toml scripts/params/csgm_params.toml --out BUILD/generated [--check]
+Usage: gen_params.py --toml scripts/params/csgm_params.toml --out BUILD/generated [--rtl-pkg rtl/csgm_pkg.sv]
 
 Everything is written into --out (the build tree), never into the repository.  Each file is
-headed "generated from scripts/params/csgm_params.toml; do not edit".  Derived widths are
-computed here and nowhere else.  Structural values are validated; a bad one stops the build
-with a message naming the configuration, the key, its value and the allowed range.
+headed "generated from ...; do not edit".  Derived widths are computed here and nowhere else.
+Structural values are validated; a bad one stops the build with a message naming the
+configuration, the key, its value and the allowed range.
+
+One key table (KEYS, RUNTIME_KEYS, ENGINE_LIMITS below) drives every output: the name of each
+value in C++, SystemVerilog and tcl, the X-macros of the runtime keys and of the host view
+(csgm::ConfigInfo), and which configurations each engine supports.  The constants shared by the
+RTL modules (stream flag bits, status bits, the disparity word) are read from rtl/csgm_pkg.sv
+and written as C++ into csgm_pkg.hpp, so the testbenches and engines never copy them.
 """
 import argparse
 import json
@@ -37,9 +43,80 @@ STRUCT_KEYS = {
     "stripe_overlap": (int, "0..stripe_height", lambda v: v >= 0),
     "path_cost_bits": (int, "6..13", lambda v: 6 <= v <= 13),
 }
-RUNTIME_KEYS = ["num_disp", "p1", "p2", "p2_adaptive", "uniqueness", "lr_check", "lr_tol",
-                "subpixel", "median", "fill"]
-BOOL_KEYS = {"p2_adaptive", "lr_check", "subpixel", "median", "fill"}
+
+# ---- the key table -------------------------------------------------------------------------
+# Every per-configuration value the generator emits, one row each, with its name in each language:
+#   key   name in csgm_params.toml / csgm_configs.json (a structural key or a derived value)
+#   cpp   C++: csgm::params::<Config>::<cpp>            (None: not emitted)
+#   sv    SystemVerilog: csgm_params_pkg::<sv>
+#   tcl   tcl: set <tcl> VALUE (csgm_params.tcl)
+#   host  field of csgm::ConfigInfo, the run-time view (model/include/csgm/runtime.hpp)
+#   kind  int | bool (SV and tcl: 0/1) | str (C++ const char*, tcl word) |
+#         enum (C++ enum value, SV integer id, tcl word; see ENUMS) | word (SV: DispW-bit constant)
+KEYS = [
+    # key                  cpp                 sv                  tcl                 host                  kind
+    ("name",               "Name",             None,               "csgm_config",      "name",               "str"),
+    ("description",        "Description",      None,               None,               "description",        "str"),
+    ("max_width",          "MaxWidth",         "MaxWidth",         "MaxWidth",         "max_width",          "int"),
+    ("max_height",         "MaxHeight",        "MaxHeight",        "MaxHeight",        "max_height",         "int"),
+    ("max_disp",           "MaxDisp",          "MaxDisp",          "MaxDisp",          "max_disp",           "int"),
+    ("disp_step",          "DispStep",         "DispStep",         "DispStep",         "disp_step",          "int"),
+    ("census_w",           "CensusW",          "CensusW",          "CensusW",          "census_w",           "int"),
+    ("census_h",           "CensusH",          "CensusH",          "CensusH",          "census_h",           "int"),
+    ("census_rx",          None,               "CensusRx",         "CensusRx",         None,                 "int"),
+    ("census_ry",          None,               "CensusRy",         "CensusRy",         None,                 "int"),
+    ("census_pattern",     "Pattern",          "CensusPattern",    "CensusPattern",    None,                 "enum"),
+    ("census_pattern",     "PatternName",      None,               None,               "census_pattern",     "str"),
+    ("census_bits",        "CensusBits",       "CensusBits",       "CensusBits",       "census_bits",        "int"),
+    ("cost",               "Cost",             "CostKind",         "Cost",             None,                 "enum"),
+    ("cost",               "CostName",         None,               None,               "cost",               "str"),
+    ("sad_shift",          "SadShift",         "SadShift",         "SadShift",         None,                 "int"),
+    ("cost_max",           "CostMax",          "CostMax",          "CostMax",          "cost_max",           "int"),
+    ("cost_bits",          "CostW",            "CostW",            "CostW",            "cost_bits",          "int"),
+    ("paths",              "NumPaths",         "NumPaths",         "NumPaths",         "num_paths",          "int"),
+    ("num_fwd_paths",      "NumFwdPaths",      "NumFwdPaths",      "NumFwdPaths",      None,                 "int"),
+    ("full_frame_stripes", "FullFrameStripes", "FullFrameStripes", "FullFrameStripes", "full_frame_stripes", "bool"),
+    ("stripe_rows",        "StripeRows",       "StripeRows",       "StripeRows",       "stripe_rows",        "int"),
+    ("stripe_overlap",     "StripeOverlap",    "StripeOverlap",    "StripeOverlap",    "stripe_overlap",     "int"),
+    ("stripe_buf_rows",    "StripeBufRows",    "StripeBufRows",    "StripeBufRows",    "stripe_buf_rows",    "int"),
+    ("path_cost_bits",     "PathCostW",        "PathCostW",        "PathCostW",        "path_cost_bits",     "int"),
+    ("p2_max",             "P2Max",            "P2Max",            "P2Max",            "p2_max",             "int"),
+    ("fwd_cost_bits",      "FwdCostW",         "FwdCostW",         "FwdCostW",         "fwd_cost_bits",      "int"),
+    ("agg_cost_bits",      "AggCostW",         "AggCostW",         "AggCostW",         "agg_cost_bits",      "int"),
+    ("x_bits",             "XW",               "XW",               "XW",               None,                 "int"),
+    ("y_bits",             "YW",               "YW",               "YW",               None,                 "int"),
+    ("disp_count_bits",    "DispCountW",       "DispCountW",       "DispCountW",       None,                 "int"),
+    ("disp_idx_bits",      "DispIdxW",         "DispIdxW",         "DispIdxW",         None,                 "int"),
+    ("disp_bits",          "DispW",            "DispW",            "DispW",            None,                 "int"),
+    ("disp_frac_bits",     "DispFracBits",     "DispFracBits",     "DispFracBits",     None,                 "int"),
+    ("disp_invalid",       "DispInvalid",      "DispInvalid",      "DispInvalid",      None,                 "word"),
+]
+# enum keys: C++ enum type, and per TOML value the C++ enumerator and the SV integer id
+ENUMS = {
+    "census_pattern": ("CensusPattern", {"dense": ("Dense", 0), "cs": ("CenterSymmetric", 1), "checker": ("Checker", 2)}),
+    "cost": ("CostKind", {"census": ("Census", 0), "sad": ("Sad", 1)}),
+}
+
+# The runtime keys (per frame), in the order reports list them: key, kind (int keys have a range
+# Range_<key> / Min_<key>..Max_<key>), whether [config.NAME.defaults] sets it (width and height
+# come from the images).  C++ gets X-macros over them; the RTL's ports are cfg_<key>_i.
+RUNTIME_KEYS = [
+    ("width", "int", False), ("height", "int", False), ("num_disp", "int", True), ("p1", "int", True),
+    ("p2", "int", True), ("p2_adaptive", "bool", True), ("uniqueness", "int", True), ("lr_check", "bool", True),
+    ("lr_tol", "int", True), ("subpixel", "bool", True), ("median", "bool", True), ("fill", "bool", True),
+]
+DEFAULT_KEYS = [k for k, _, dflt in RUNTIME_KEYS if dflt]
+BOOL_KEYS = {k for k, kind, _ in RUNTIME_KEYS if kind == "bool"}
+
+# Which configurations each engine supports: per engine, the structural keys it needs at one value
+# (key, the value it implements).  The RTL stops at elaboration outside these (csgm_aggregate,
+# csgm_top); the model and the HLS top implement every configuration.  docs/rtl.md and docs/hls.md
+# list the same in their "Limits" section (test Docs.Limits).
+ENGINE_LIMITS = {
+    "model": [],
+    "hls": [],
+    "rtl": [("stripe_overlap", 0), ("cost", "census")],
+}
 
 # SAD cost: window sum of |L-R|, shifted right so the largest value fits SadCostBits.
 SAD_COST_BITS = 8
@@ -121,7 +198,7 @@ def resolve(raw):
     return out
 
 
-def derive(c):
+def derive(c, pkg):
     n = c["name"]
     for k, (typ, allowed, ok) in STRUCT_KEYS.items():
         if k not in c:
@@ -152,6 +229,7 @@ def derive(c):
     if d["census_bits"] > 64:
         fail(f"[config.{n}] census {c['census_w']}x{c['census_h']} {c['census_pattern']} has "
              f"{len(pos)} bits; at most 64 are allowed")
+    d["census_rx"], d["census_ry"] = (c["census_w"] - 1) // 2, (c["census_h"] - 1) // 2
     d["census_dx"] = [p[0] for p in pos]
     d["census_dy"] = [p[1] for p in pos]
     if c["cost"] == "census":
@@ -177,11 +255,12 @@ def derive(c):
     d["y_bits"] = bit_length(c["max_height"])
     d["disp_count_bits"] = bit_length(c["max_disp"])
     d["disp_idx_bits"] = max(1, clog2(c["max_disp"]))
-    d["disp_bits"] = 16
-    d["disp_frac_bits"] = 4
-    d["disp_invalid"] = 0xFFFF
-    if 16 * c["max_disp"] > 0xFFFF:
-        fail(f"[config.{n}] max_disp = {c['max_disp']} does not fit the 16-bit disparity word")
+    # the disparity word is the same in every configuration (rtl/csgm_pkg.sv, docs/fixed_point.md s11)
+    d["disp_bits"] = pkg["DispWordW"]
+    d["disp_frac_bits"] = pkg["DispWordFracBits"]
+    d["disp_invalid"] = pkg["DispWordInvalid"]
+    if (c["max_disp"] << d["disp_frac_bits"]) >= d["disp_invalid"]:
+        fail(f"[config.{n}] max_disp = {c['max_disp']} does not fit the {d['disp_bits']}-bit disparity word")
     # runtime ranges
     r = {
         "width": (c["census_w"], c["max_width"]),
@@ -195,9 +274,9 @@ def derive(c):
     d["ranges"] = r
     dflt = c.get("defaults", {})
     for k in dflt:
-        if k not in RUNTIME_KEYS:
-            fail(f"[config.{n}.defaults] unknown runtime key '{k}' (known: {', '.join(RUNTIME_KEYS)})")
-    for k in RUNTIME_KEYS:
+        if k not in DEFAULT_KEYS:
+            fail(f"[config.{n}.defaults] unknown runtime key '{k}' (known: {', '.join(DEFAULT_KEYS)})")
+    for k in DEFAULT_KEYS:
         if k not in dflt:
             fail(f"[config.{n}.defaults] misses '{k}'")
         v = dflt[k]
@@ -213,7 +292,17 @@ def derive(c):
     if dflt["p1"] > dflt["p2"]:
         fail(f"[config.{n}.defaults] p1 = {dflt['p1']} exceeds p2 = {dflt['p2']}")
     d["defaults"] = dflt
+    # engine support: "" when the engine implements this configuration, else what it lacks
+    d["support"] = {}
+    for eng, limits in ENGINE_LIMITS.items():
+        gaps = [f"{k} = {fmt_value(c[k])} (the {eng.upper() if eng != 'model' else 'model'} implements {k} = "
+                f"{fmt_value(v)} only)" for k, v in limits if c[k] != v]
+        d["support"][eng] = "; ".join(gaps)
     return d
+
+
+def fmt_value(v):
+    return f'"{v}"' if isinstance(v, str) else str(v)
 
 
 def cpp_bool(v):
@@ -232,75 +321,113 @@ def write(path, text):
         os.replace(tmp, path)
 
 
-PATTERN_ID = {"dense": 0, "cs": 1, "checker": 2}
-COST_ID = {"census": 0, "sad": 1}
+def cpp_str(v):
+    return '"' + str(v).replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def gen_cpp(cfgs, synth):
+def key_rows(lang):
+    col = {"cpp": 1, "sv": 2, "tcl": 3, "host": 4}[lang]
+    return [(r[0], r[col], r[5]) for r in KEYS if r[col]]
+
+
+def value_of(d, key):
+    return d.get(key, "") if key == "description" else d[key]
+
+
+# ---- rtl/csgm_pkg.sv: the constants shared by the RTL modules, read here for C++ -------------
+PKG_LINE = __import__("re").compile(
+    r"^\s*localparam\s+(?:int|[A-Za-z_]\w*|logic\s*\[[^\]]*\])\s+([A-Za-z_]\w*)\s*=\s*"
+    r"(?:(\d+)|\d*'h([0-9A-Fa-f_]+))\s*;\s*(?://\s*(.*))?$")
+PKG_NEEDED = ["FlagsW", "FlagSof", "FlagSol", "FlagEol", "FlagEof", "ErrW", "DispWordW", "DispWordFracBits",
+              "DispWordInvalid"]
+
+
+def read_pkg(path):
+    """Every `localparam <type> Name = <decimal or N'hHEX>;  // comment` of package csgm_pkg, in order."""
+    try:
+        text = open(path).read()
+    except OSError as e:
+        sys.exit(f"gen_params.py: cannot read {path}: {e}")
+    vals = {}
+    for line in text.splitlines():
+        m = PKG_LINE.match(line)
+        if m:
+            vals[m.group(1)] = (int(m.group(2)) if m.group(2) is not None else int(m.group(3).replace("_", ""), 16),
+                                (m.group(4) or "").strip())
+    m = __import__("re").search(r"typedef\s+logic\s*\[(\d+):0\]\s+disp_word_t\s*;", text)
+    if m and "DispWordW" in vals and int(m.group(1)) + 1 != vals["DispWordW"][0]:
+        sys.exit(f"gen_params.py: {path}: disp_word_t is {int(m.group(1)) + 1} bits but DispWordW = {vals['DispWordW'][0]}")
+    for k in PKG_NEEDED:
+        if k not in vals:
+            sys.exit(f"gen_params.py: {path} has no `localparam ... {k} = N;` (needed by the generated csgm_pkg.hpp)")
+    return vals
+
+
+def gen_pkg_hpp(vals, src):
+    L = [f"// generated from {src} by scripts/params/gen_params.py; do not edit", "#pragma once", "",
+         "// The constants shared by the RTL modules (package csgm_pkg): stream flag bits, status bits of",
+         "// csgm_top, the disparity word.  Bit positions as in SystemVerilog; the k* masks are 1 << bit.",
+         "namespace csgm {", "namespace rtl_pkg {", ""]
+    for k, (v, comment) in vals.items():
+        L.append(f"constexpr int {k} = {v};" + (f"  // {comment}" if comment else ""))
+    L.append("")
+    for prefix, enum in (("Flag", "StreamFlag"), ("Err", "TopError")):
+        bits = [(k, v) for k, (v, _) in vals.items() if k.startswith(prefix) and k != prefix + "W" and k != prefix + "sW"]
+        L.append(f"/// {prefix}* bits of csgm_pkg as masks")
+        L.append(f"enum {enum} : int {{ " + ", ".join(f"k{k} = 1 << {v}" for k, v in bits) + " };")
+        L.append(f"/// every {prefix}* mask")
+        L.append(f"constexpr int k{prefix}All = " + (" | ".join(f"k{k}" for k, _ in bits) or "0") + ";")
+    L += ["", "}  // namespace rtl_pkg", "}  // namespace csgm", ""]
+    return "\n".join(L)
+
+
+def gen_cpp(cfgs, synth, pkg):
     # C++14 (the HLS kernels include this header; docs/hls.md "C++ standard"): no nested namespace
     # definition, no inline variables; the census offsets are also given as constexpr functions,
     # which a C++14 kernel can index with a loop counter without odr-using the static arrays
-    L = [f"// {HEADER}", "#pragma once", "", "namespace csgm {", "namespace params {", "",
-         "enum class CensusPattern : int { Dense = 0, CenterSymmetric = 1, Checker = 2 };",
-         "enum class CostKind : int { Census = 0, Sad = 1 };", ""]
+    L = [f"// {HEADER}", "#pragma once", "", "namespace csgm {", "namespace params {", ""]
+    for key, (enum, vals) in ENUMS.items():
+        L.append(f"enum class {enum} : int {{ " + ", ".join(f"{e} = {i}" for e, i in vals.values()) + " };")
+    L.append("")
     for d in cfgs.values():
         s = camel(d["name"])
         dx = ", ".join(str(v) for v in d["census_dx"])
         dy = ", ".join(str(v) for v in d["census_dy"])
         df = d["defaults"]
         r = d["ranges"]
-        L += [
-            f"// {d.get('description', '')}",
-            f"struct {s} {{",
-            f"  static constexpr const char* Name = \"{d['name']}\";",
-            f"  static constexpr const char* Description = \"{d.get('description', '')}\";",
-            f"  static constexpr int MaxWidth = {d['max_width']};",
-            f"  static constexpr int MaxHeight = {d['max_height']};",
-            f"  static constexpr int MaxDisp = {d['max_disp']};",
-            f"  static constexpr int DispStep = {d['disp_step']};",
-            f"  static constexpr int CensusW = {d['census_w']};",
-            f"  static constexpr int CensusH = {d['census_h']};",
-            f"  static constexpr CensusPattern Pattern = CensusPattern::{['Dense', 'CenterSymmetric', 'Checker'][PATTERN_ID[d['census_pattern']]]};",
-            f"  static constexpr const char* PatternName = \"{d['census_pattern']}\";",
-            f"  static constexpr int CensusBits = {d['census_bits']};",
-            f"  static constexpr int CensusDx[CensusBits] = {{{dx}}};",
-            f"  static constexpr int CensusDy[CensusBits] = {{{dy}}};",
-            f"  static constexpr int census_dx(int k) {{ constexpr int v[CensusBits] = {{{dx}}}; return v[k]; }}",
-            f"  static constexpr int census_dy(int k) {{ constexpr int v[CensusBits] = {{{dy}}}; return v[k]; }}",
-            f"  static constexpr CostKind Cost = CostKind::{'Census' if d['cost'] == 'census' else 'Sad'};",
-            f"  static constexpr const char* CostName = \"{d['cost']}\";",
-            f"  static constexpr int SadShift = {d['sad_shift']};",
-            f"  static constexpr int CostMax = {d['cost_max']};",
-            f"  static constexpr int CostW = {d['cost_bits']};",
-            f"  static constexpr int NumPaths = {d['paths']};",
-            f"  static constexpr int NumFwdPaths = {d['num_fwd_paths']};",
-            f"  static constexpr bool FullFrameStripes = {cpp_bool(d['full_frame_stripes'])};",
-            f"  static constexpr int StripeRows = {d['stripe_rows']};",
-            f"  static constexpr int StripeOverlap = {d['stripe_overlap']};",
-            f"  static constexpr int StripeBufRows = {d['stripe_buf_rows']};",
-            f"  static constexpr int PathCostW = {d['path_cost_bits']};",
-            f"  static constexpr int P2Max = {d['p2_max']};",
-            f"  static constexpr int FwdCostW = {d['fwd_cost_bits']};",
-            f"  static constexpr int AggCostW = {d['agg_cost_bits']};",
-            f"  static constexpr int XW = {d['x_bits']};",
-            f"  static constexpr int YW = {d['y_bits']};",
-            f"  static constexpr int DispCountW = {d['disp_count_bits']};",
-            f"  static constexpr int DispIdxW = {d['disp_idx_bits']};",
-            f"  static constexpr int DispW = {d['disp_bits']};",
-            f"  static constexpr int DispFracBits = {d['disp_frac_bits']};",
-            f"  static constexpr int DispInvalid = {d['disp_invalid']};",
-            "  struct Range { int lo, hi; };",
-        ]
+        L += [f"// {d.get('description', '')}", f"struct {s} {{"]
+        for key, name, kind in key_rows("cpp"):
+            v = value_of(d, key)
+            if kind == "str":
+                L.append(f"  static constexpr const char* {name} = {cpp_str(v)};")
+            elif kind == "bool":
+                L.append(f"  static constexpr bool {name} = {cpp_bool(v)};")
+            elif kind == "enum":
+                enum, vals = ENUMS[key]
+                L.append(f"  static constexpr {enum} {name} = {enum}::{vals[v][0]};")
+            else:
+                L.append(f"  static constexpr int {name} = {v};")
+            if key == "census_bits":
+                L += [f"  static constexpr int CensusDx[CensusBits] = {{{dx}}};",
+                      f"  static constexpr int CensusDy[CensusBits] = {{{dy}}};",
+                      f"  static constexpr int census_dx(int k) {{ constexpr int v[CensusBits] = {{{dx}}}; return v[k]; }}",
+                      f"  static constexpr int census_dy(int k) {{ constexpr int v[CensusBits] = {{{dy}}}; return v[k]; }}"]
+        L.append("  struct Range { int lo, hi; };")
         for k, (lo, hi) in r.items():
             L.append(f"  static constexpr Range Range_{k} = {{{lo}, {hi}}};")
         L.append("  struct Defaults {")
-        for k in RUNTIME_KEYS:
+        for k in DEFAULT_KEYS:
             v = df[k]
             if k in BOOL_KEYS:
                 L.append(f"    static constexpr bool {k} = {cpp_bool(v)};")
             else:
                 L.append(f"    static constexpr int {k} = {v};")
-        L += ["  };", "};", ""]
+        L.append("  };")
+        L.append("  // engine support (ENGINE_LIMITS of gen_params.py): \"\" = implemented, else what is missing")
+        for eng, gap in d["support"].items():
+            L.append(f"  static constexpr bool {camel(eng)}Supported = {cpp_bool(not gap)};")
+            L.append(f"  static constexpr const char* {camel(eng)}Unsupported = {cpp_str(gap)};")
+        L += ["};", ""]
         # constraints, checked again by the compiler
         L += [
             f"static_assert({s}::CensusW % 2 == 1 && {s}::CensusH % 2 == 1, \"census window must be odd\");",
@@ -315,15 +442,40 @@ def gen_cpp(cfgs, synth):
             f"static_assert({s}::AggCostW <= 16, \"aggregated cost fits 16 bits\");",
             f"static_assert({s}::StripeOverlap <= {s}::StripeRows, \"overlap at most one stripe\");",
             f"static_assert({s}::StripeBufRows <= {s}::MaxHeight, \"stripe buffer rows\");",
-            f"static_assert(16 * {s}::MaxDisp < {s}::DispInvalid, \"disparity word leaves the invalid marker free\");",
+            f"static_assert(({s}::MaxDisp << {s}::DispFracBits) < {s}::DispInvalid, \"disparity word leaves the invalid marker free\");",
             "",
         ]
     names = " ".join(f"X({camel(n)})" for n in cfgs)
     L += ["// X-macro over every configuration, in file order", f"#define CSGM_FOR_EACH_CONFIG(X) {names}", ""]
-    L += ["// the output disparity word (docs/fixed_point.md s11), the same in every configuration",
-          "constexpr int DispWordBits = 16;",
-          "constexpr int DispWordFracBits = 4;",
-          "constexpr int DispInvalidWord = 0xFFFF;", ""]
+    for eng in ENGINE_LIMITS:
+        sup = " ".join(f"X({camel(n)})" for n, d in cfgs.items() if not d["support"][eng])
+        L.append(f"// the configurations engine '{eng}' implements")
+        L.append(f"#define CSGM_FOR_EACH_{eng.upper()}_CONFIG(X) {sup}")
+    L += ["// X(engine, Engine): every engine of the support table",
+          "#define CSGM_FOR_EACH_ENGINE(X) " + " ".join(f"X({e}, {camel(e)})" for e in ENGINE_LIMITS)]
+    lim = " ".join(f"X({cpp_str(e)}, {cpp_str(k)}, {cpp_str(v)})" for e, ls in ENGINE_LIMITS.items() for k, v in ls)
+    L += ["// X(engine, structural key, the one value the engine implements), every limit of every engine",
+          f"#define CSGM_FOR_EACH_ENGINE_LIMIT(X) {lim}", ""]
+    I = lambda kinds: " ".join(f"X({k})" for k, kind, _ in RUNTIME_KEYS if kind in kinds)
+    rk = " ".join(f"{'I' if kind == 'int' else 'B'}({k})" for k, kind, _ in RUNTIME_KEYS)
+    dk = " ".join(f"{'I' if kind == 'int' else 'B'}({k})" for k, kind, dflt in RUNTIME_KEYS if dflt)
+    L += ["// The runtime keys (docs/parameters.md), in report order: I(key) an integer with a range",
+          "// (<Config>::Range_<key>), B(key) a switch.  csgm::Runtime has one field per key.",
+          f"#define CSGM_FOR_EACH_RUNTIME_KEY(I, B) {rk}",
+          "// the runtime keys with a configuration default (<Config>::Defaults; width and height come from the images)",
+          f"#define CSGM_FOR_EACH_RUNTIME_DEFAULT(I, B) {dk}", ""]
+    hk = lambda kinds: " ".join(f"X({host}, {cpp})" for key, cpp, sv, tcl, host, kind in KEYS
+                                if host and cpp and kind in kinds)
+    L += ["// the host view of a configuration (csgm::ConfigInfo): X(field, <Config> member)",
+          f"#define CSGM_CONFIG_INFO_INTS(X) {hk(('int',))}",
+          f"#define CSGM_CONFIG_INFO_BOOLS(X) {hk(('bool',))}",
+          f"#define CSGM_CONFIG_INFO_STRS(X) {hk(('str',))}",
+          "// the structural keys of csgm_params.toml, in table order",
+          "#define CSGM_FOR_EACH_STRUCT_KEY(X) " + " ".join(f"X({k})" for k in STRUCT_KEYS), ""]
+    L += ["// the output disparity word (docs/fixed_point.md s11), the same in every configuration (rtl/csgm_pkg.sv)",
+          f"constexpr int DispWordBits = {pkg['DispWordW'][0]};",
+          f"constexpr int DispWordFracBits = {pkg['DispWordFracBits'][0]};",
+          f"constexpr int DispInvalidWord = 0x{pkg['DispWordInvalid'][0]:X};", ""]
     L += [f"constexpr const char* SynthPartXcup = \"{synth.get('part_xcup', '')}\";",
           f"constexpr const char* SynthPartXc7 = \"{synth.get('part_xc7', '')}\";",
           f"constexpr double SynthClockNs = {float(synth.get('clock_ns', 5.0))};", ""]
@@ -342,47 +494,37 @@ def sv_packed(values, width, bias):
 
 def gen_sv(d):
     n = d["name"]
-    rx, ry = (d["census_w"] - 1) // 2, (d["census_h"] - 1) // 2
     df = d["defaults"]
     L = [f"// {HEADER}", f"// configuration: {n}: {d.get('description', '')}", "package csgm_params_pkg;"]
-    ints = [
-        ("MaxWidth", d["max_width"]), ("MaxHeight", d["max_height"]), ("MaxDisp", d["max_disp"]),
-        ("DispStep", d["disp_step"]), ("CensusW", d["census_w"]), ("CensusH", d["census_h"]),
-        ("CensusRx", rx), ("CensusRy", ry),
-        ("CensusPattern", PATTERN_ID[d["census_pattern"]]), ("CensusBits", d["census_bits"]),
-        ("CostKind", COST_ID[d["cost"]]), ("SadShift", d["sad_shift"]),
-        ("CostMax", d["cost_max"]), ("CostW", d["cost_bits"]), ("NumPaths", d["paths"]),
-        ("NumFwdPaths", d["num_fwd_paths"]), ("FullFrameStripes", int(d["full_frame_stripes"])),
-        ("StripeRows", d["stripe_rows"]), ("StripeOverlap", d["stripe_overlap"]),
-        ("StripeBufRows", d["stripe_buf_rows"]), ("PathCostW", d["path_cost_bits"]),
-        ("P2Max", d["p2_max"]), ("FwdCostW", d["fwd_cost_bits"]), ("AggCostW", d["agg_cost_bits"]),
-        ("XW", d["x_bits"]), ("YW", d["y_bits"]), ("DispCountW", d["disp_count_bits"]),
-        ("DispIdxW", d["disp_idx_bits"]), ("DispW", d["disp_bits"]), ("DispFracBits", d["disp_frac_bits"]),
-    ]
-    for k, v in ints:
-        L.append(f"  localparam int {k} = {v};")
-    L.append(f"  localparam logic [15:0] DispInvalid = 16'h{d['disp_invalid']:04x};")
+    for key, name, kind in key_rows("sv"):
+        v = d[key]
+        if kind == "enum":
+            v = ENUMS[key][1][v][1]
+        if kind == "word":
+            L.append(f"  localparam logic [DispW-1:0] {name} = {d['disp_bits']}'h{v:x};")
+        else:
+            L.append(f"  localparam int {name} = {int(v)};")
     L.append("  // census offsets, entry i at [4*i +: 4], stored as dx + CensusRx and dy + CensusRy")
-    L.append(f"  localparam logic [4*CensusBits-1:0] CensusDxPacked = {sv_packed(d['census_dx'], 4, rx)};")
-    L.append(f"  localparam logic [4*CensusBits-1:0] CensusDyPacked = {sv_packed(d['census_dy'], 4, ry)};")
+    L.append(f"  localparam logic [4*CensusBits-1:0] CensusDxPacked = {sv_packed(d['census_dx'], 4, d['census_rx'])};")
+    L.append(f"  localparam logic [4*CensusBits-1:0] CensusDyPacked = {sv_packed(d['census_dy'], 4, d['census_ry'])};")
     L.append("  // runtime defaults and ranges")
     for k, (lo, hi) in d["ranges"].items():
         L.append(f"  localparam int Min_{k} = {lo};")
         L.append(f"  localparam int Max_{k} = {hi};")
-    for k in RUNTIME_KEYS:
+    for k in DEFAULT_KEYS:
         L.append(f"  localparam int Default_{k} = {int(df[k])};")
+    L.append("  // engine support: 1 when the RTL implements this configuration")
+    L.append(f"  localparam int RtlSupported = {int(not d['support']['rtl'])};")
     L += ["endpackage", ""]
     return "\n".join(L)
 
 
 def gen_tcl(d, synth):
-    L = [f"# {HEADER}", f"# configuration: {d['name']}: {d.get('description', '')}",
-         f"set csgm_config {d['name']}"]
-    keys = ["max_width", "max_height", "max_disp", "disp_step", "census_w", "census_h", "census_pattern",
-            "census_bits", "cost", "cost_bits", "paths", "stripe_rows", "stripe_overlap", "stripe_buf_rows",
-            "path_cost_bits", "p2_max", "fwd_cost_bits", "agg_cost_bits", "disp_bits", "disp_frac_bits"]
-    for k in keys:
-        L.append(f"set {camel(k)} {d[k]}")
+    L = [f"# {HEADER}", f"# configuration: {d['name']}: {d.get('description', '')}"]
+    for key, name, kind in key_rows("tcl"):
+        v = d[key]
+        L.append(f"set {name} {int(v) if kind in ('bool', 'word') else v}")
+    L.append(f"set RtlSupported {int(not d['support']['rtl'])}")
     L.append(f"set PartXcup {synth.get('part_xcup', '')}")
     L.append(f"set PartXc7 {synth.get('part_xc7', '')}")
     L.append(f"set ClockNs {float(synth.get('clock_ns', 5.0))}")
@@ -394,6 +536,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--toml", required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--rtl-pkg", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "rtl",
+                                                      "csgm_pkg.sv"),
+                    help="the RTL's shared package (default: rtl/csgm_pkg.sv of this checkout)")
     a = ap.parse_args()
     try:
         with open(a.toml, "rb") as f:
@@ -403,17 +548,26 @@ def main():
     if raw.get("schema") != 1:
         fail("schema must be 1")
     synth = raw.get("synth", {})
-    cfgs = {n: derive(c) for n, c in resolve(raw).items()}
-    write(os.path.join(a.out, "csgm_params.hpp"), gen_cpp(cfgs, synth))
+    pkg = read_pkg(a.rtl_pkg)
+    pkgv = {k: v for k, (v, _) in pkg.items()}
+    cfgs = {n: derive(c, pkgv) for n, c in resolve(raw).items()}
+    write(os.path.join(a.out, "csgm_params.hpp"), gen_cpp(cfgs, synth, pkg))
+    write(os.path.join(a.out, "csgm_pkg.hpp"), gen_pkg_hpp(pkg, "rtl/csgm_pkg.sv"))
     for n, d in cfgs.items():
         write(os.path.join(a.out, n, "csgm_params_pkg.sv"), gen_sv(d))
         write(os.path.join(a.out, n, "csgm_params.tcl"), gen_tcl(d, synth))
     cm = [f"# {HEADER}", "set(CSGM_CONFIG_NAMES " + " ".join(cfgs) + ")"]
     for n in cfgs:
         cm.append(f"set(CSGM_CONFIG_CAMEL_{n} {camel(n)})")
+    for eng in ENGINE_LIMITS:
+        cm.append(f"# the configurations engine '{eng}' implements")
+        cm.append(f"set(CSGM_{eng.upper()}_SUPPORTED_CONFIGS " + " ".join(n for n, d in cfgs.items() if not d["support"][eng]) + ")")
     write(os.path.join(a.out, "csgm_configs.cmake"), "\n".join(cm) + "\n")
+    engines = {e: {"limits": [{"key": k, "implements": v} for k, v in ls],
+                   "configs": [n for n, d in cfgs.items() if not d["support"][e]]} for e, ls in ENGINE_LIMITS.items()}
     write(os.path.join(a.out, "csgm_configs.json"),
-          json.dumps({"generated": HEADER, "synth": synth, "configs": cfgs}, indent=1) + "\n")
+          json.dumps({"generated": HEADER, "synth": synth, "structural_keys": list(STRUCT_KEYS),
+                      "runtime_keys": [k for k, _, _ in RUNTIME_KEYS], "engines": engines, "configs": cfgs}, indent=1) + "\n")
 
 
 if __name__ == "__main__":

@@ -21,7 +21,8 @@ const char* kCompileTime =
     "structural parameters are compile-time: add a configuration to scripts/params/csgm_params.toml and rebuild";
 
 bool is_bool_key(const std::string& k) {
-  return k == "p2_adaptive" || k == "lr_check" || k == "subpixel" || k == "median" || k == "fill";
+  const RuntimeKey* r = find_runtime_key(k);
+  return r && r->bool_field;
 }
 
 bool is_structural(const std::string& k) {
@@ -139,9 +140,9 @@ void read_config_file(ResolvedConfig& r, const std::string& path) {
 }  // namespace
 
 const std::vector<std::string>& structural_keys() {
-  static const std::vector<std::string> k = {"max_width", "max_height",     "max_disp", "disp_step",     "census_w",
-                                             "census_h",  "census_pattern", "cost",     "paths",         "stripe_height",
-                                             "stripe_overlap", "path_cost_bits"};
+#define CSGM_STRUCT_KEY_NAME(k) #k,
+  static const std::vector<std::string> k = {CSGM_FOR_EACH_STRUCT_KEY(CSGM_STRUCT_KEY_NAME)};
+#undef CSGM_STRUCT_KEY_NAME
   return k;
 }
 
@@ -280,21 +281,13 @@ nlohmann::ordered_json config_json(const ConfigInfo& c) {
   j["name"] = c.name;
   j["description"] = c.description;
   nlohmann::ordered_json s;
-  s["max_width"] = c.max_width;
-  s["max_height"] = c.max_height;
-  s["max_disp"] = c.max_disp;
-  s["disp_step"] = c.disp_step;
-  s["census_w"] = c.census_w;
-  s["census_h"] = c.census_h;
-  s["census_pattern"] = c.census_pattern;
-  s["cost"] = c.cost;
-  s["paths"] = c.num_paths;
-  if (c.full_frame_stripes)
-    s["stripe_height"] = "full";
-  else
-    s["stripe_height"] = c.stripe_rows;
-  s["stripe_overlap"] = c.stripe_overlap;
-  s["path_cost_bits"] = c.path_cost_bits;
+  for (const auto& k : structural_keys()) {  // numbers as numbers, words ("dense", "full") as strings
+    const std::string v = structural_value(c, k);
+    if (!v.empty() && v.find_first_not_of("0123456789") == std::string::npos)
+      s[k] = std::stoi(v);
+    else
+      s[k] = v;
+  }
   j["structural"] = s;
   nlohmann::ordered_json d;
   d["census_bits"] = c.census_bits;

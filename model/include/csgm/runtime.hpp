@@ -1,29 +1,15 @@
 // Runtime (per-frame) parameters, the run-time view of the generated configurations, and the
-// validation every entry point uses.  Not kernel code: the kernels take a validated Runtime.
+// validation every entry point uses.  Host code, not kernel code: the kernels include
+// runtime_kernel.hpp (csgm::Runtime only) and take a validated Runtime.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "csgm/runtime_kernel.hpp"
 #include "csgm_params.hpp"
 
 namespace csgm {
-
-/// Per-frame values.  Defaults come from the configuration ([config.NAME.defaults]).
-struct Runtime {
-  int width = 0;
-  int height = 0;
-  int num_disp = 0;
-  int p1 = 0;
-  int p2 = 0;
-  bool p2_adaptive = false;
-  int uniqueness = 0;
-  bool lr_check = false;
-  int lr_tol = 0;
-  bool subpixel = false;
-  bool median = false;
-  bool fill = false;
-};
 
 struct IntRange {
   int lo = 0;
@@ -31,65 +17,88 @@ struct IntRange {
 };
 
 /// A generated configuration seen at run time (for the command line, validation and reports).
+/// Its fields come from the key table of scripts/params/gen_params.py (KEYS, column host).
 struct ConfigInfo {
-  std::string name;
-  std::string description;
-  int max_width = 0, max_height = 0, max_disp = 0, disp_step = 0;
-  int census_w = 0, census_h = 0, census_bits = 0;
-  std::string census_pattern, cost;
-  int cost_max = 0, cost_bits = 0, num_paths = 0;
-  bool full_frame_stripes = false;
-  int stripe_rows = 0, stripe_overlap = 0, stripe_buf_rows = 0;
-  int path_cost_bits = 0, p2_max = 0, fwd_cost_bits = 0, agg_cost_bits = 0;
-  IntRange r_width, r_height, r_num_disp, r_p1, r_p2, r_uniqueness, r_lr_tol;
+#define CSGM_CI_STR(f, N) std::string f;
+#define CSGM_CI_INT(f, N) int f = 0;
+#define CSGM_CI_BOOL(f, N) bool f = false;
+#define CSGM_CI_RANGE(k) IntRange r_##k;
+#define CSGM_CI_NONE(k)
+#define CSGM_CI_UNSUPPORTED(e, E) std::string e##_unsupported;
+  CSGM_CONFIG_INFO_STRS(CSGM_CI_STR)
+  CSGM_CONFIG_INFO_INTS(CSGM_CI_INT)
+  CSGM_CONFIG_INFO_BOOLS(CSGM_CI_BOOL)
+  /// range of every integer runtime key: r_width, r_height, r_num_disp, r_p1, r_p2, r_uniqueness, r_lr_tol
+  CSGM_FOR_EACH_RUNTIME_KEY(CSGM_CI_RANGE, CSGM_CI_NONE)
   Runtime defaults;  // width/height 0: they come from the images
+  /// engine support (ENGINE_LIMITS of gen_params.py): "" when the engine implements this
+  /// configuration, else what it lacks: model_unsupported, hls_unsupported, rtl_unsupported
+  CSGM_FOR_EACH_ENGINE(CSGM_CI_UNSUPPORTED)
+#undef CSGM_CI_STR
+#undef CSGM_CI_INT
+#undef CSGM_CI_BOOL
+#undef CSGM_CI_RANGE
+#undef CSGM_CI_UNSUPPORTED
 
   template <class Cfg>
   static ConfigInfo of() {
     ConfigInfo c;
-    c.name = Cfg::Name;
-    c.description = Cfg::Description;
-    c.max_width = Cfg::MaxWidth;
-    c.max_height = Cfg::MaxHeight;
-    c.max_disp = Cfg::MaxDisp;
-    c.disp_step = Cfg::DispStep;
-    c.census_w = Cfg::CensusW;
-    c.census_h = Cfg::CensusH;
-    c.census_bits = Cfg::CensusBits;
-    c.census_pattern = Cfg::PatternName;
-    c.cost = Cfg::CostName;
-    c.cost_max = Cfg::CostMax;
-    c.cost_bits = Cfg::CostW;
-    c.num_paths = Cfg::NumPaths;
-    c.full_frame_stripes = Cfg::FullFrameStripes;
-    c.stripe_rows = Cfg::StripeRows;
-    c.stripe_overlap = Cfg::StripeOverlap;
-    c.stripe_buf_rows = Cfg::StripeBufRows;
-    c.path_cost_bits = Cfg::PathCostW;
-    c.p2_max = Cfg::P2Max;
-    c.fwd_cost_bits = Cfg::FwdCostW;
-    c.agg_cost_bits = Cfg::AggCostW;
-    c.r_width = {Cfg::Range_width.lo, Cfg::Range_width.hi};
-    c.r_height = {Cfg::Range_height.lo, Cfg::Range_height.hi};
-    c.r_num_disp = {Cfg::Range_num_disp.lo, Cfg::Range_num_disp.hi};
-    c.r_p1 = {Cfg::Range_p1.lo, Cfg::Range_p1.hi};
-    c.r_p2 = {Cfg::Range_p2.lo, Cfg::Range_p2.hi};
-    c.r_uniqueness = {Cfg::Range_uniqueness.lo, Cfg::Range_uniqueness.hi};
-    c.r_lr_tol = {Cfg::Range_lr_tol.lo, Cfg::Range_lr_tol.hi};
-    using D = typename Cfg::Defaults;
-    c.defaults.num_disp = D::num_disp;
-    c.defaults.p1 = D::p1;
-    c.defaults.p2 = D::p2;
-    c.defaults.p2_adaptive = D::p2_adaptive;
-    c.defaults.uniqueness = D::uniqueness;
-    c.defaults.lr_check = D::lr_check;
-    c.defaults.lr_tol = D::lr_tol;
-    c.defaults.subpixel = D::subpixel;
-    c.defaults.median = D::median;
-    c.defaults.fill = D::fill;
+#define CSGM_CI_SET(f, N) c.f = Cfg::N;
+#define CSGM_CI_SET_RANGE(k) c.r_##k = {Cfg::Range_##k.lo, Cfg::Range_##k.hi};
+#define CSGM_CI_SET_DEFAULT(k) c.defaults.k = Cfg::Defaults::k;
+#define CSGM_CI_SET_UNSUPPORTED(e, E) c.e##_unsupported = Cfg::E##Unsupported;
+    CSGM_CONFIG_INFO_STRS(CSGM_CI_SET)
+    CSGM_CONFIG_INFO_INTS(CSGM_CI_SET)
+    CSGM_CONFIG_INFO_BOOLS(CSGM_CI_SET)
+    CSGM_FOR_EACH_RUNTIME_KEY(CSGM_CI_SET_RANGE, CSGM_CI_NONE)
+    CSGM_FOR_EACH_RUNTIME_DEFAULT(CSGM_CI_SET_DEFAULT, CSGM_CI_SET_DEFAULT)
+    CSGM_FOR_EACH_ENGINE(CSGM_CI_SET_UNSUPPORTED)
+#undef CSGM_CI_SET
+#undef CSGM_CI_SET_RANGE
+#undef CSGM_CI_SET_DEFAULT
+#undef CSGM_CI_SET_UNSUPPORTED
+#undef CSGM_CI_NONE
     return c;
   }
+
+  /// "" when engine `kind` ("model", "hls", "rtl") implements this configuration, else what it
+  /// lacks; an unknown kind has no limits here.
+  const std::string& unsupported(const std::string& kind) const {
+    static const std::string none;
+#define CSGM_CI_GET_UNSUPPORTED(e, E) \
+  if (kind == #e) return e##_unsupported;
+    CSGM_FOR_EACH_ENGINE(CSGM_CI_GET_UNSUPPORTED)
+#undef CSGM_CI_GET_UNSUPPORTED
+    return none;
+  }
 };
+
+/// One runtime key of the key table: an integer with its range, or a switch.
+struct RuntimeKey {
+  const char* name;
+  int Runtime::*int_field;      // nullptr for a switch
+  IntRange ConfigInfo::*range;  // nullptr for a switch
+  bool Runtime::*bool_field;    // nullptr for an integer
+};
+
+/// Every runtime key (generated CSGM_FOR_EACH_RUNTIME_KEY), in the order reports list them.
+inline const std::vector<RuntimeKey>& runtime_key_table() {
+  static const std::vector<RuntimeKey> t = {
+#define CSGM_RK_INT(k) {#k, &Runtime::k, &ConfigInfo::r_##k, nullptr},
+#define CSGM_RK_BOOL(k) {#k, nullptr, nullptr, &Runtime::k},
+      CSGM_FOR_EACH_RUNTIME_KEY(CSGM_RK_INT, CSGM_RK_BOOL)
+#undef CSGM_RK_INT
+#undef CSGM_RK_BOOL
+  };
+  return t;
+}
+
+/// nullptr if `name` is not a runtime key.
+inline const RuntimeKey* find_runtime_key(const std::string& name) {
+  for (const auto& k : runtime_key_table())
+    if (name == k.name) return &k;
+  return nullptr;
+}
 
 /// Every configuration of scripts/params/csgm_params.toml, in file order.
 const std::vector<ConfigInfo>& all_configs();
