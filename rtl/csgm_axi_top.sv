@@ -55,7 +55,7 @@ module csgm_axi_top #(
   // disparity out
   output logic              m_axis_tvalid,
   input  logic              m_axis_tready,
-  output logic [15:0]       m_axis_tdata,
+  output csgm_pkg::disp_word_t m_axis_tdata,
   output logic [24:0]       m_axis_tuser,
   output logic              m_axis_tlast,
   // interrupt (level, active high)

@@ -18,17 +18,17 @@ module csgm_fill #(
   input  logic                        fill_i,
   input  logic                        in_valid_i,
   output logic                        in_ready_o,
-  input  logic [15:0]                 in_word_i,
+  input  csgm_pkg::disp_word_t        in_word_i,
   input  logic [7:0]                  in_conf_i,
   input  logic [csgm_pkg::FlagsW-1:0] in_flags_i,   // raster; only checked
   output logic                        out_valid_o,
   input  logic                        out_ready_i,
-  output logic [15:0]                 out_word_o,     // filled
-  output logic [15:0]                 out_unfilled_o,
+  output csgm_pkg::disp_word_t        out_word_o,     // filled
+  output csgm_pkg::disp_word_t        out_unfilled_o,
   output logic [7:0]                  out_conf_o,
   output logic [csgm_pkg::FlagsW-1:0] out_flags_o   // raster
 );
-  localparam logic [15:0] Invalid = 16'hFFFF;
+  localparam logic [csgm_pkg::DispWordW-1:0] Invalid = csgm_pkg::DispWordInvalid;
 
   // ---- A: rows right to left ------------------------------------------------------------------
   logic                        a_valid, a_ready;
@@ -47,9 +47,9 @@ module csgm_fill #(
   );
 
   // nearest valid word at or right of x (the row start of A's order is x = w-1)
-  logic [15:0] right_q, right_n;
-  logic [15:0] a_word;
-  assign a_word  = a_data[15:0];
+  logic [csgm_pkg::DispWordW-1:0] right_q, right_n;
+  logic [csgm_pkg::DispWordW-1:0] a_word;
+  assign a_word  = a_data[csgm_pkg::DispWordW-1:0];
   assign right_n = (a_word != Invalid) ? a_word : (a_flags[csgm_pkg::FlagSol] ? Invalid : right_q);
   always_ff @(posedge clk_i) begin
     if (a_valid && a_ready) right_q <= right_n;
@@ -72,8 +72,8 @@ module csgm_fill #(
   );
 
   // nearest valid word left of x, and the fill
-  logic [15:0] left_q, left_c, v, r;
-  assign v      = b_data[15:0];
+  logic [csgm_pkg::DispWordW-1:0] left_q, left_c, v, r;
+  assign v      = b_data[csgm_pkg::DispWordW-1:0];
   assign r      = b_data[39:24];   // nearest valid at or right of x: strictly right when v is invalid
   assign left_c = b_flags[csgm_pkg::FlagSol] ? Invalid : left_q;
   always_ff @(posedge clk_i) begin

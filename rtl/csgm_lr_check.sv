@@ -20,7 +20,7 @@ module csgm_lr_check #(
   input  logic [3:0]                  lr_tol_i,
   input  logic                        in_valid_i,
   output logic                        in_ready_o,
-  input  logic [15:0]                 in_word_i,
+  input  csgm_pkg::disp_word_t        in_word_i,
   input  logic [DispIdxW-1:0]         in_dint_i,
   input  logic [7:0]                  in_conf_i,
   input  logic [MaxDisp*AggCostW-1:0] in_s_i,
@@ -28,7 +28,7 @@ module csgm_lr_check #(
   input  logic [csgm_pkg::FlagsW-1:0] in_flags_i,
   output logic                        out_valid_o,
   input  logic                        out_ready_i,
-  output logic [15:0]                 out_word_o,
+  output csgm_pkg::disp_word_t        out_word_o,
   output logic [7:0]                  out_conf_o,
   output logic [csgm_pkg::FlagsW-1:0] out_flags_o
 );
@@ -142,7 +142,7 @@ module csgm_lr_check #(
   end
 
   // the pixel leaving the delay line
-  logic [15:0]                 lw;
+  logic [csgm_pkg::DispWordW-1:0] lw;
   logic [DispIdxW-1:0]         ld;
   logic [7:0]                  lc;
   logic [XW-1:0]               lx;
@@ -159,7 +159,7 @@ module csgm_lr_check #(
     dr    = hist_v[32'(dr_at)*DispIdxW +: DispIdxW];        // dR(x - d*)
   end
   logic                        cv_q, cinv_q;
-  logic [15:0]                 cw_q;
+  logic [csgm_pkg::DispWordW-1:0] cw_q;
   logic [DispIdxW-1:0]         cd_q, cr_q;
   logic [7:0]                  cc_q;
   logic [csgm_pkg::FlagsW-1:0] cf_q;
@@ -192,7 +192,7 @@ module csgm_lr_check #(
   end
   always_ff @(posedge clk_i) begin
     if (ce && cv_q) begin
-      out_word_o  <= (lr_check_i && cw_q != 16'hFFFF && bad) ? 16'hFFFF : cw_q;
+      out_word_o  <= (lr_check_i && cw_q != csgm_pkg::DispWordInvalid && bad) ? csgm_pkg::DispWordInvalid : cw_q;
       out_conf_o  <= cc_q;
       out_flags_o <= cf_q;
     end

@@ -24,12 +24,12 @@ module csgm_median #(
   input  logic                        median_i,
   input  logic                        in_valid_i,
   output logic                        in_ready_o,
-  input  logic [15:0]                 in_word_i,
+  input  csgm_pkg::disp_word_t        in_word_i,
   input  logic [PayW-1:0]             in_pay_i,
   input  logic                        in_sof_i,
   output logic                        out_valid_o,
   input  logic                        out_ready_i,
-  output logic [15:0]                 out_word_o,
+  output csgm_pkg::disp_word_t        out_word_o,
   output logic [PayW-1:0]             out_pay_o,
   output logic [csgm_pkg::FlagsW-1:0] out_flags_o
 );
@@ -154,8 +154,11 @@ module csgm_median #(
   assign cr = tail2_q ? c1_q : c0_q;
   // window rows, top (oldest) first; the border rows replicate the centre row (constant selects:
   // no row index arithmetic)
-  function automatic logic [15:0] row_word(input logic [15:0] w0, input logic [15:0] w1, input logic [15:0] w2,
-                                           input logic top_i, input logic bot_i, input int r);
+  // (logic [csgm_pkg::DispWordW-1:0], not csgm_pkg::disp_word_t: Icarus 11 asserts on a package type in a function)
+  function automatic logic [csgm_pkg::DispWordW-1:0] row_word(input logic [csgm_pkg::DispWordW-1:0] w0,
+                                                                input logic [csgm_pkg::DispWordW-1:0] w1,
+                                                                input logic [csgm_pkg::DispWordW-1:0] w2,
+                                                                input logic top_i, input logic bot_i, input int r);
     if (r == 0)      row_word = top_i ? w1 : w0;
     else if (r == 1) row_word = w1;
     else             row_word = bot_i ? w1 : w2;
@@ -238,7 +241,7 @@ module csgm_median #(
     end
   end
   // the centre word (median off), the payload and the flags wait beside the network
-  logic [15:0]                 cw_n;
+  logic [csgm_pkg::DispWordW-1:0] cw_n;
   logic [PayW-1:0]             pay_n;
   logic [csgm_pkg::FlagsW-1:0] f_n;
   csgm_delay #(.Width(16 + PayW + csgm_pkg::FlagsW), .Depth(NetStages)) u_side (

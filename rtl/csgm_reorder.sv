@@ -13,12 +13,12 @@ module csgm_reorder #(
   input  logic [YW-1:0]               height_i,
   input  logic                        in_valid_i,
   output logic                        in_ready_o,
-  input  logic [15:0]                 in_word_i,
+  input  csgm_pkg::disp_word_t        in_word_i,
   input  logic [7:0]                  in_conf_i,
   input  logic [csgm_pkg::FlagsW-1:0] in_flags_i,   // backward order; only checked
   output logic                        out_valid_o,
   input  logic                        out_ready_i,
-  output logic [15:0]                 out_word_o,
+  output csgm_pkg::disp_word_t        out_word_o,
   output logic [7:0]                  out_conf_o,
   output logic [csgm_pkg::FlagsW-1:0] out_flags_o   // raster order
 );

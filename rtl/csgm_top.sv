@@ -56,7 +56,7 @@ module csgm_top #(
   // disparity out
   output logic                        m_axis_tvalid,
   input  logic                        m_axis_tready,
-  output logic [15:0]                 m_axis_tdata,
+  output csgm_pkg::disp_word_t        m_axis_tdata,
   output logic [24:0]                 m_axis_tuser,
   output logic                        m_axis_tlast,
   // status
@@ -306,7 +306,7 @@ module csgm_top #(
   assign unused_ag_y = ^ag_y;
 
   logic                        wt_v, wt_r;
-  logic [15:0]                 wt_word;
+  logic [csgm_pkg::DispWordW-1:0] wt_word;
   logic [DispIdxW-1:0]         wt_dint;
   logic [7:0]                  wt_conf;
   logic [MaxDisp*AggCostW-1:0] wt_s;
@@ -320,7 +320,7 @@ module csgm_top #(
   );
 
   logic              lr_v, lr_r;
-  logic [15:0]       lr_word;
+  logic [csgm_pkg::DispWordW-1:0] lr_word;
   logic [7:0]        lr_conf;
   logic [FlagsW-1:0] lr_f;
   csgm_lr_check u_lr_check (
@@ -332,7 +332,7 @@ module csgm_top #(
   );
 
   logic              ro_v, ro_r;
-  logic [15:0]       ro_word;
+  logic [csgm_pkg::DispWordW-1:0] ro_word;
   logic [7:0]        ro_conf;
   logic [FlagsW-1:0] ro_f;
   csgm_reorder u_reorder (
@@ -342,7 +342,7 @@ module csgm_top #(
   );
 
   logic              fi_v, fi_r;
-  logic [15:0]       fi_word, fi_unf;
+  logic [csgm_pkg::DispWordW-1:0] fi_word, fi_unf;
   logic [7:0]        fi_conf;
   logic [FlagsW-1:0] fi_f;
   csgm_fill u_fill (

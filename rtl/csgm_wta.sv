@@ -36,7 +36,7 @@ module csgm_wta #(
   input  logic [csgm_pkg::FlagsW-1:0] in_flags_i,
   output logic                        out_valid_o,
   input  logic                        out_ready_i,
-  output logic [15:0]                 out_word_o,   // 16*d* + delta, or 0xFFFF
+  output csgm_pkg::disp_word_t        out_word_o,   // 16*d* + delta, or 0xFFFF
   output logic [DispIdxW-1:0]         out_dint_o,   // d* (also when the word is invalid)
   output logic [7:0]                  out_conf_o,
   output logic [MaxDisp*AggCostW-1:0] out_s_o,
@@ -273,14 +273,14 @@ module csgm_wta #(
   logic [PW-1:0]       c_p;
   assign {c_sec_ok, c_sec_zero, c_bd, c_nb, c_subpixel, c_p} = vc_pay;
   assign {s_den_nz, s_a_gt_b, s_unique} = vs_pay;
-  logic [15:0] word;
+  logic [csgm_pkg::DispWordW-1:0] word;
   logic [7:0]  conf;
   always_comb begin
     word = {{(16-DispIdxW-4){1'b0}}, c_bd, 4'd0};
     if (c_subpixel && c_nb && s_den_nz) begin
       word = s_a_gt_b ? word + 16'(sq) : word - 16'(sq);
     end
-    if (!s_unique) word = 16'hFFFF;
+    if (!s_unique) word = csgm_pkg::DispWordInvalid;
     conf = !c_sec_ok ? 8'd255 : (c_sec_zero ? 8'd0 : cq);
   end
 

@@ -9,8 +9,9 @@
 #define CSGM_KERNEL_CHECK 1
 #endif
 
-// what hw_types.hpp (the C-simulation stream) and runtime.hpp (run-time configuration, not kernel
-// code) need; included before the poison so their own use of these names is not flagged
+// what hw_types.hpp (the C-simulation stream, not kernel code) needs; included before the poison
+// so its own use of these names is not flagged.  The kernels' Runtime (runtime_kernel.hpp) comes
+// after the poison, with the stage headers.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -21,7 +22,6 @@
 
 #include "csgm_params.hpp"
 #include "csgm/hw_types.hpp"
-#include "csgm/runtime.hpp"
 
 // dynamic memory
 #pragma GCC poison new delete malloc calloc realloc free unique_ptr shared_ptr make_unique make_shared

@@ -31,7 +31,7 @@
 #include "csgm/lr_check.hpp"
 #include "csgm/median.hpp"
 #include "csgm/reorder.hpp"
-#include "csgm/runtime.hpp"
+#include "csgm/runtime_kernel.hpp"
 #include "csgm/types.hpp"
 #include "csgm/wta.hpp"
 

@@ -18,7 +18,7 @@
 //   S+O rows (the RTL stalls the input for the O extra rows, docs/rtl.md).
 #pragma once
 
-#include "csgm/runtime.hpp"
+#include "csgm/runtime_kernel.hpp"
 #include "csgm/sgm_path.hpp"
 #include "csgm/types.hpp"
 

@@ -4,7 +4,7 @@
 // C(x, y, d) = popcount(cL(x, y) ^ cR(max(x - d, 0), y)).
 #pragma once
 
-#include "csgm/runtime.hpp"
+#include "csgm/runtime_kernel.hpp"
 #include "csgm/types.hpp"
 
 namespace csgm {

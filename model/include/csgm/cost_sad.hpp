@@ -6,7 +6,7 @@
 // A software option for the Census-vs-SAD comparison of the seed paper; the RTL implements census.
 #pragma once
 
-#include "csgm/runtime.hpp"
+#include "csgm/runtime_kernel.hpp"
 #include "csgm/types.hpp"
 
 namespace csgm {

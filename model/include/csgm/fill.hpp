@@ -2,7 +2,7 @@
 // out: the filled words (to the median) and, unchanged, the unfilled words with their confidence.
 #pragma once
 
-#include "csgm/runtime.hpp"
+#include "csgm/runtime_kernel.hpp"
 #include "csgm/types.hpp"
 
 namespace csgm {

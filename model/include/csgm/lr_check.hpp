@@ -6,7 +6,7 @@
 // RTL only waits D pixels; the values are the same).
 #pragma once
 
-#include "csgm/runtime.hpp"
+#include "csgm/runtime_kernel.hpp"
 #include "csgm/types.hpp"
 
 namespace csgm {

@@ -3,7 +3,7 @@
 // reverses every stripe.
 #pragma once
 
-#include "csgm/runtime.hpp"
+#include "csgm/runtime_kernel.hpp"
 #include "csgm/types.hpp"
 
 namespace csgm {

@@ -61,8 +61,8 @@ struct P2Table {
 /// disparity unit); lanes d >= nd are masked to the sentinel, so they never win a neighbour's
 /// min and never the minimum (a tree of log2(MaxDisp) levels: the LR / RL recurrence carries
 /// out.min into the next pixel).
-template <class Cfg>
-inline void sgm_path(const uint_t<8>* cost, const PathVec<Cfg>& prev, bool valid, int p1, int p2e, int nd,
+template <class Cfg, class CostT>  // CostT: the cost token's field (CostW bits under HLS) or the stripe buffer's word
+inline void sgm_path(const CostT* cost, const PathVec<Cfg>& prev, bool valid, int p1, int p2e, int nd,
                      PathVec<Cfg>& out) {
   constexpr int D = Cfg::MaxDisp;
   const int16_t sentinel = PathVec<Cfg>::Sentinel;

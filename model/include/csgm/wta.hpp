@@ -3,7 +3,7 @@
 // (docs/fixed_point.md s7).
 #pragma once
 
-#include "csgm/runtime.hpp"
+#include "csgm/runtime_kernel.hpp"
 #include "csgm/types.hpp"
 
 namespace csgm {
@@ -24,8 +24,8 @@ inline int subpixel_delta(int a, int c, int b) {
   return diff > 0 ? mag : -mag;
 }
 
-template <class Cfg>
-inline WtaResult wta_pixel(const uint_t<16>* s, const Runtime& rt) {
+template <class Cfg, class SumT>  // SumT: the AggTok field (AggCostW bits under HLS) or any unsigned word
+inline WtaResult wta_pixel(const SumT* s, const Runtime& rt) {
   constexpr int D = Cfg::MaxDisp;
   constexpr int kNone = 0x10000;  // above every S (AggCostW <= 16)
   const int nd = rt.num_disp;
