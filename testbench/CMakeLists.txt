@@ -1,4 +1,4 @@
-# Tests.  Labels: model, hls, rtl, eval, cli; `full` marks long runs left out of the default
+# Tests.  Labels: model, hls, rtl, eval, cli, docs; `full` marks long runs left out of the default
 # `ctest -LE full` (run them with `ctest -L full`).
 include(GoogleTest)
 
@@ -13,7 +13,7 @@ target_compile_definitions(csgm_test_support INTERFACE
   CSGM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CSGM_BINARY_DIR="${CMAKE_BINARY_DIR}")
 target_include_directories(csgm_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
-foreach(sub support model common rtl icarus hls cli refine bench fuzz fpga axi formal)
+foreach(sub support model common rtl icarus hls cli refine bench fuzz fpga axi formal docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
