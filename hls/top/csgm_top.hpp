@@ -178,12 +178,21 @@ template <class Cfg>
 void aggregate_proc(stream<CostTok<Cfg>>& in, stream<AggTok<Cfg>>& out, const Runtime& rt) {
   CSGM_PRAGMA(HLS INLINE off)
   static AggregateState<Cfg> st;
-  // stripe buffer: one memory per disparity lane, read and written at the same address in a slot
+  // stripe buffer: one memory per disparity lane of F, one each for the grey value and the two
+  // census words (census configurations; sb_cost has one entry) or one per lane of C (SAD; sb_cl
+  // and sb_crd have one entry), read and written at the same address in a slot
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.sb_cost complete dim = 2)
   CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.sb_fwd complete dim = 2)
+  CSGM_BIND_STRIPE(st.sb_cl)
+  CSGM_BIND_STRIPE(st.sb_crd)
   CSGM_BIND_STRIPE(st.sb_cost)
   CSGM_BIND_STRIPE(st.sb_fwd)
   CSGM_BIND_STRIPE(st.sb_grey)
+  // census words around the stripe buffer (delay line, tail, next-row words, window): registers
+  CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.cr_dl complete dim = 1)
+  CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.cr_tail complete dim = 1)
+  CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.cr_next complete dim = 1)
+  CSGM_PRAGMA(HLS ARRAY_PARTITION variable = st.cr_win complete dim = 1)
   // path line buffers: one memory per (direction, row parity), a whole path vector per word
   CSGM_PRAGMA(HLS AGGREGATE variable = st.fwd_row)
   CSGM_PRAGMA(HLS AGGREGATE variable = st.bwd_row)

@@ -1,8 +1,8 @@
 // Stage `aggregate`: the forward path units, the stripe buffer, the backward path units and the sum
 // over paths (docs/fixed_point.md s4-s6).
 //
-// Forward pass, raster order: LR, TL, T, TR run across the whole frame; their sum F, the cost C and
-// the grey value go into the stripe buffer.  The backward pass of stripe k runs over rows E_k-1
+// Forward pass, raster order: LR, TL, T, TR run across the whole frame; their sum F, the grey value
+// and the matching-cost source go into the stripe buffer.  The backward pass of stripe k runs over rows E_k-1
 // down to k*S (E_k = min((k+1)*S + O, H)), each right to left: RL, BR, B, BL restart at row E_k-1,
 // and S = F + sum of the backward paths leaves for the stripe's own rows.
 //
@@ -16,6 +16,19 @@
 // - stripe_overlap > 0: the backward pass covers S+O rows per S new rows, so the input would have to
 //   wait; the C-simulation schedule runs each backward pass once its last row is in, over a ring of
 //   S+O rows (the RTL stalls the input for the O extra rows, docs/rtl.md).
+//
+// The matching-cost source in the stripe buffer (docs/rtl.md, "Stripe buffer word"):
+// - census configurations: the two census words instead of the D costs, and the backward section
+//   recomputes C(x, y, d) = popcount(cL(x, y) ^ cR(max(x - d, 0), y)) bit for bit.  Going right
+//   to left, pixel x needs cR up to L = min(D - 1, w - 1) pixels ahead, so the word stored with
+//   pixel j (raster index) is cR(j - L), delayed by L pixels in the forward stream: the backward
+//   read of pixel x then brings cR(x - L), the one word its window cR(max(x - d, 0)), d < D, lacks
+//   (a shift register, fed at its far end).  For x < L the stored word is cR of the row above at
+//   w - L + x: the next row's first L window words, collected while this row ends.  The first row
+//   of a pass (the bottom row of its stripe) takes them from the forward side: the last L words of
+//   the row the forward unit ended last (the tail, held until the pass starts).
+// - SAD configurations (cost = "sad"): C itself (CostW bits per lane); a window SAD cannot be
+//   recomputed from what the backward section sees.
 #pragma once
 
 #include "csgm/runtime.hpp"
@@ -30,10 +43,26 @@ struct AggregateState {
   static constexpr int W = Cfg::MaxWidth;
   static constexpr int D = Cfg::MaxDisp;
   static constexpr int Entries = Cfg::StripeBufRows * Cfg::MaxWidth;
-  // stripe buffer: C, F and the grey value of every pixel of the backward pass
-  uint_t<8> sb_cost[Entries][D];
-  uint_t<16> sb_fwd[Entries][D];
+  // census configurations store the census words (C recomputed), SAD ones C (see above); the
+  // arrays of the other kind have one entry and are never accessed
+  static constexpr bool StoreCensus = Cfg::Cost == params::CostKind::Census;
+  static constexpr int CensusEntries = StoreCensus ? Entries : 1;
+  static constexpr int CostEntries = StoreCensus ? 1 : Entries;
+  static constexpr int DL = D > 1 ? D - 1 : 1;  // the largest lag L of the stored cR
+  using CWord = uint_t<Cfg::CensusBits>;
+  // stripe buffer: F, the grey value and cL, cR(j - L) (or C) of every pixel of the backward pass
+  CWord sb_cl[CensusEntries];
+  CWord sb_crd[CensusEntries];
+  uint_t<Cfg::CostW> sb_cost[CostEntries][D];
+  uint_t<Cfg::FwdCostW> sb_fwd[Entries][D];
   uint_t<8> sb_grey[Entries];
+  // census words around the stripe buffer (registers): forward cR(j - 1 - k) of the raster stream
+  // and cR(w - 1 - d) of the last row ended (the tail); backward the next row's first window words
+  // and the window cR(max(x - d, 0)) of the current pixel
+  CWord cr_dl[DL];
+  CWord cr_tail[DL];
+  CWord cr_next[DL];
+  CWord cr_win[D];
   // previous / current row of the vertical and diagonal paths (index: row parity)
   // (each entry also holds the grey value of its pixel, PathVec::grey)
   PathVec<Cfg> fwd_row[3][2][W];  // TL, T, TR
@@ -53,7 +82,83 @@ inline int stripe_end(int k, int h) {
   return e < h ? static_cast<int>(e) : h;
 }
 
-/// Forward units for pixel (x, y); writes C, F and the grey value to buffer entry `a`.
+/// L: how many pixels the stored cR lags behind its pixel (the window reach, at most w - 1).
+template <class Cfg>
+inline int cr_lag(int w) {
+  return imin(Cfg::MaxDisp - 1, w - 1);
+}
+
+/// Stripe-buffer entry `a` takes the cost source of the forward pixel t (x = w - 1: row end).
+template <class Cfg>
+inline void store_cost(const CostTok<Cfg>& t, int a, bool row_end, int w, AggregateState<Cfg>& st, Tag<true>) {
+  using S = AggregateState<Cfg>;
+  const int lag = cr_lag<Cfg>(w);
+  const typename S::CWord cr = static_cast<typename S::CWord>(t.cr);
+  st.sb_cl[a] = static_cast<typename S::CWord>(t.cl);
+  st.sb_crd[a] = lag == 0 ? cr : st.cr_dl[lag - 1];
+cr_delay_shift:
+  for (int k = S::DL - 1; k >= 1; --k) {
+    CSGM_PRAGMA(HLS UNROLL)
+    st.cr_dl[k] = st.cr_dl[k - 1];
+  }
+  st.cr_dl[0] = cr;
+  if (row_end) {
+  cr_tail_copy:
+    for (int k = 0; k < S::DL; ++k) {
+      CSGM_PRAGMA(HLS UNROLL)
+      st.cr_tail[k] = st.cr_dl[k];
+    }
+  }
+}
+template <class Cfg>
+inline void store_cost(const CostTok<Cfg>& t, int a, bool, int, AggregateState<Cfg>& st, Tag<false>) {
+copy_cost_lanes:
+  for (int d = 0; d < Cfg::MaxDisp; ++d) {
+    CSGM_PRAGMA(HLS UNROLL)
+    st.sb_cost[a][d] = fit<Cfg::CostW>(t.c[d]);
+  }
+}
+
+/// C of backward pixel x from stripe-buffer entry `a` (census: recomputed; row_start: x = w - 1,
+/// pass_first: the first row of the pass).
+template <class Cfg>
+inline void load_cost(int a, int x, bool row_start, bool pass_first, const Runtime& rt, AggregateState<Cfg>& st,
+                      uint_t<8>* c, Tag<true>) {
+  using S = AggregateState<Cfg>;
+  constexpr int D = Cfg::MaxDisp;
+  const int lag = cr_lag<Cfg>(rt.width), nd = rt.num_disp;
+  const typename S::CWord in = st.sb_crd[a], cl = st.sb_cl[a];
+  // window of x: at a row start the collected words (or the tail) and the stored word beyond them;
+  // else shifted by one, the stored word entering at the far end while it is cR(x - (D - 1))
+cr_window:
+  for (int d = 0; d < D; ++d) {
+    CSGM_PRAGMA(HLS UNROLL)
+    if (row_start) {
+      st.cr_win[d] = d < lag ? (pass_first ? st.cr_tail[d] : st.cr_next[d]) : in;
+    } else if (d < D - 1) {
+      st.cr_win[d] = st.cr_win[d + 1];
+    } else if (x >= lag) {
+      st.cr_win[d] = in;
+    }
+  }
+  // x < L: the stored word is cR(w - L + x) of the next row, its window word d = L - 1 - x
+  if (x < lag) st.cr_next[lag - 1 - x] = in;
+bwd_cost_lanes:
+  for (int d = 0; d < D; ++d) {
+    CSGM_PRAGMA(HLS UNROLL)
+    c[d] = static_cast<uint_t<8>>(d < nd ? popcount<Cfg::CensusBits>(cl ^ st.cr_win[d]) : 0);
+  }
+}
+template <class Cfg>
+inline void load_cost(int a, int, bool, bool, const Runtime&, AggregateState<Cfg>& st, uint_t<8>* c, Tag<false>) {
+load_cost_lanes:
+  for (int d = 0; d < Cfg::MaxDisp; ++d) {
+    CSGM_PRAGMA(HLS UNROLL)
+    c[d] = static_cast<uint_t<8>>(st.sb_cost[a][d]);
+  }
+}
+
+/// Forward units for pixel (x, y); writes F, the grey value and the cost source to buffer entry `a`.
 template <class Cfg>
 inline void fwd_pixel(const CostTok<Cfg>& t, int x, int y, int a, const Runtime& rt, AggregateState<Cfg>& st) {
   constexpr bool P8 = Cfg::NumPaths == 8;
@@ -89,7 +194,7 @@ inline void fwd_pixel(const CostTok<Cfg>& t, int x, int y, int a, const Runtime&
   sgm_path<Cfg>(t.c, qt, vt, p1, p2t, nd, st.fwd_row[1][cur][x]);
   st.fwd_row[1][cur][x].grey = t.grey;
   // forward sum into the stripe buffer
-  uint_t<16>* f = st.sb_fwd[a];
+  uint_t<Cfg::FwdCostW>* f = st.sb_fwd[a];
   const int16_t* lr = llr.l + 1;
   const int16_t* tt = st.fwd_row[1][cur][x].l + 1;
   if (P8) {
@@ -107,11 +212,7 @@ inline void fwd_pixel(const CostTok<Cfg>& t, int x, int y, int a, const Runtime&
       f[d] = fit<Cfg::FwdCostW>(d < nd ? lr[d] + tt[d] : 0);
     }
   }
-copy_cost_lanes:
-  for (int d = 0; d < Cfg::MaxDisp; ++d) {
-    CSGM_PRAGMA(HLS UNROLL)
-    st.sb_cost[a][d] = t.c[d];
-  }
+  store_cost<Cfg>(t, a, x == w - 1, w, st, Tag<AggregateState<Cfg>::StoreCensus>());
   st.sb_grey[a] = t.grey;
   st.fwd_gleft = g;
 }
@@ -125,7 +226,8 @@ inline void bwd_pixel(int x, int y, int e, int a, bool emit, stream<AggTok<Cfg>>
   const int w = rt.width, nd = rt.num_disp, p1 = rt.p1;
   const int cur = y & 1, prv = cur ^ 1;
   const bool below = y + 1 < e;  // the row below belongs to this pass
-  const uint_t<8>* c = st.sb_cost[a];
+  uint_t<8> c[Cfg::MaxDisp];
+  load_cost<Cfg>(a, x, x == w - 1, !below, rt, st, c, Tag<AggregateState<Cfg>::StoreCensus>());
   const int g = st.sb_grey[a];
   // RL from (x+1, y)
   {
@@ -157,7 +259,7 @@ inline void bwd_pixel(int x, int y, int e, int a, bool emit, stream<AggTok<Cfg>>
   st.bwd_gright = g;
   if (!emit) return;
   AggTok<Cfg> o;
-  const uint_t<16>* f = st.sb_fwd[a];
+  const uint_t<Cfg::FwdCostW>* f = st.sb_fwd[a];
   const int16_t* rl = lrl.l + 1;
   const int16_t* b = st.bwd_row[1][cur][x].l + 1;
   if (P8) {

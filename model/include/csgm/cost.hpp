@@ -37,6 +37,8 @@ cost_lanes:
     o.c[d] = static_cast<uint_t<8>>(d < nd ? c : 0);
   }
   o.grey = t.grey;
+  o.cl = cl;
+  o.cr = cr;
 }
 
 template <class Cfg>

@@ -89,6 +89,8 @@ sad_row_loop:
           o.c[d] = fit<8>(d < nd ? acc[d] >> Cfg::SadShift : 0);
         }
         o.grey = st.left[slot[Ry]][xo];
+        o.cl = 0;  // no census words: the stripe buffer keeps C
+        o.cr = 0;
         out.write(o);
       }
     }

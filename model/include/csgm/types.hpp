@@ -25,11 +25,14 @@ struct CensusTok {
   uint_t<8> grey = 0;
 };
 
-/// cost -> aggregate: C(x, y, d) for d < D (raster order).
+/// cost -> aggregate: C(x, y, d) for d < D (raster order), with the census words it came from
+/// (the stripe buffer keeps those instead of C; 0 with the SAD cost).
 template <class Cfg>
 struct CostTok {
   uint_t<8> c[Cfg::MaxDisp];
   uint_t<8> grey;
+  uint_t<Cfg::CensusBits> cl;
+  uint_t<Cfg::CensusBits> cr;
 };
 
 /// aggregate -> wta: S(x, y, d) in backward-pass order (per stripe: rows bottom to top, each row
