@@ -4,15 +4,24 @@
 //
 // Forward section, raster order, one pixel per cycle: LR closes its recurrence through a register;
 // TL, T, TR read the previous row from one line buffer (read one pixel ahead, so the window holds
-// x-1, x, x+1).  C, the forward sum F and the grey value go into the stripe buffer
-// (csgm_stripe_rev), which gives each stripe back in backward order (rows bottom to top, each right
-// to left) while the next stripe is written at the addresses just read.  Backward section: RL
-// through a register, BR, B, BL from a second line buffer holding the row below; the bottom-up paths
-// restart at the first row of every pass (docs/fixed_point.md s5, StripeOverlap = 0).
+// x-1, x, x+1).  The forward sum F, the grey value and the two census words go into the stripe
+// buffer (csgm_stripe_rev), which gives each stripe back in backward order (rows bottom to top, each
+// right to left) while the next stripe is written at the addresses just read.  Backward section: a
+// second cost unit recomputes C from the census words (below), then RL through a register, BR, B,
+// BL from a second line buffer holding the row below; the bottom-up paths restart at the first row
+// of every pass (docs/fixed_point.md s5, StripeOverlap = 0).
+//
+// Stripe-buffer word (docs/rtl.md): {grey, cL(j), cR(j - L), F(j)} for raster index j, with the lag
+// L = min(MaxDisp - 1, width - 1).  Going right to left, pixel x needs cR(max(x - d, 0)) for d < D:
+// the window is a shift register, and the word read with x brings cR(x - L), the one it lacks.  For
+// x < L the word is cR(w - L + x) of the row above, collected for that row's first L window words;
+// the first row of a pass takes them from the tail, the last L words of the row the forward section
+// ended last (it ends the next one only after the pass has started).
 // Output: S(x, y, d) in backward order with the position.  P2e comes from csgm_p2_table.
 module csgm_aggregate #(
   parameter int MaxWidth      = csgm_params_pkg::MaxWidth,
   parameter int MaxDisp       = csgm_params_pkg::MaxDisp,
+  parameter int CensusBits    = csgm_params_pkg::CensusBits,
   parameter int CostW         = csgm_params_pkg::CostW,
   parameter int PathCostW     = csgm_params_pkg::PathCostW,
   parameter int FwdCostW      = csgm_params_pkg::FwdCostW,
@@ -37,6 +46,8 @@ module csgm_aggregate #(
   input  logic                        in_valid_i,
   output logic                        in_ready_o,
   input  logic [MaxDisp*CostW-1:0]    in_cost_i,
+  input  logic [CensusBits-1:0]       in_cl_i,
+  input  logic [CensusBits-1:0]       in_cr_i,
   input  logic [7:0]                  in_grey_i,
   input  logic [csgm_pkg::FlagsW-1:0] in_flags_i,
   output logic                        out_valid_o,
@@ -55,7 +66,10 @@ module csgm_aggregate #(
   // P2 table ports: LR, (TL), T, (TR), RL, (BR), B, (BL)
   localparam int PLR = 0, PTL = 1, PT = P8 ? 2 : 1, PTR = 3;
   localparam int PRL = P8 ? 4 : 2, PBR = 5, PB = P8 ? 6 : 3, PBL = 7;
-  localparam int SBW = 8 + MaxDisp * (CostW + FwdCostW);
+  localparam int CB  = CensusBits;
+  localparam int DLN = (MaxDisp > 1) ? MaxDisp - 1 : 1;  // largest lag L of the stored cR
+  localparam int FBW = MaxDisp * FwdCostW;
+  localparam int SBW = 8 + 2 * CB + FBW;             // stripe-buffer word {grey, cL, cR(j-L), F}
   localparam int LAW = (MaxWidth > 1) ? $clog2(MaxWidth) : 1;
 
 `ifndef SYNTHESIS
@@ -118,6 +132,7 @@ module csgm_aggregate #(
 
   // F0: the pixel and the previous-row word at x+1
   logic [MaxDisp*CostW-1:0] c0_q;
+  logic [CB-1:0]            cl0_q, cr0_q;
   logic [7:0]               g0_q;
   logic                     sol0_q, eol0_q, row00_q;
   logic [XW-1:0]            x0_q;
@@ -129,6 +144,8 @@ module csgm_aggregate #(
   always_ff @(posedge clk_i) begin
     if (in_fire) begin
       c0_q    <= in_cost_i;
+      cl0_q   <= in_cl_i;
+      cr0_q   <= in_cr_i;
       g0_q    <= in_grey_i;
       sol0_q  <= in_flags_i[csgm_pkg::FlagSol];
       eol0_q  <= in_flags_i[csgm_pkg::FlagEol];
@@ -213,6 +230,22 @@ module csgm_aggregate #(
     end
   end
 
+  // the lag L and the stored cR: dl_q[k] = cR(j-1-k) of the raster stream; at a row end the tail
+  // takes the row's last words, tail_q[d] = cR(w-1-d)
+  logic [XW-1:0]      lag_q, lag_idx;
+  logic [DLN*CB-1:0]  dl_q, dl_d, tail_q;
+  logic [CB-1:0]      crd;
+  always_ff @(posedge clk_i) begin
+    lag_q <= (width_i - XW'(1) < XW'(MaxDisp - 1)) ? width_i - XW'(1) : XW'(MaxDisp - 1);
+  end
+  if (DLN > 1) begin : g_dl_shift
+    assign dl_d = {dl_q[0 +: (DLN-1)*CB], cr0_q};
+  end else begin : g_dl_one
+    assign dl_d = cr0_q;
+  end
+  assign lag_idx = (lag_q == '0) ? '0 : lag_q - XW'(1);
+  assign crd     = (lag_q == '0) ? cr0_q : dl_q[CB*lag_idx +: CB];
+
   logic [SBW-1:0] sb_in_q;
   always_ff @(posedge clk_i) begin
     if (f0) begin
@@ -220,7 +253,9 @@ module csgm_aggregate #(
       gl_q    <= g0_q;
       g_r1_q  <= g_rd;
       t_r1_q  <= t_rd;
-      sb_in_q <= {g0_q, c0_q, fsum};
+      sb_in_q <= {g0_q, cl0_q, crd, fsum};
+      dl_q    <= dl_d;
+      if (eol0_q) tail_q <= dl_d;
     end
   end
   always_ff @(posedge clk_i) begin
@@ -229,43 +264,106 @@ module csgm_aggregate #(
   end
 
   // ---- stripe buffer -------------------------------------------------------------------------
-  logic                        b0_valid, ce_b, b0;
-  logic [SBW-1:0]              b0_data;
-  logic [XW-1:0]               b0_x;
-  logic [YW-1:0]               b0_y;
-  logic [csgm_pkg::FlagsW-1:0] b0_flags;
-  logic                        b0_row0;
-  logic                        rd_fire;
-  logic [XW-1:0]               rd_x;
+  logic                        a_valid, ce_c, a_fire;
+  logic [SBW-1:0]              a_data;
+  logic [XW-1:0]               a_x;
+  logic [YW-1:0]               a_y;
+  logic [csgm_pkg::FlagsW-1:0] a_flags;
+  logic                        a_row0;
+  logic                        unused_rd_fire;
+  logic [XW-1:0]               unused_rd_x;
   csgm_stripe_rev #(.Width(SBW), .MaxWidth(MaxWidth), .StripeRows(StripeRows), .XW(XW), .YW(YW),
                     .WriteRaster(1'b1)) u_stripe (
     .clk_i, .rst_ni, .width_i, .height_i,
     .in_valid_i(v1_q), .in_ready_o(rev_in_ready), .in_data_i(sb_in_q),
-    .out_valid_o(b0_valid), .out_ready_i(ce_b), .out_data_o(b0_data), .out_x_o(b0_x), .out_y_o(b0_y),
-    .out_flags_o(b0_flags), .out_pass_row0_o(b0_row0), .rd_fire_o(rd_fire), .rd_x_o(rd_x)
+    .out_valid_o(a_valid), .out_ready_i(ce_c), .out_data_o(a_data), .out_x_o(a_x), .out_y_o(a_y),
+    .out_flags_o(a_flags), .out_pass_row0_o(a_row0), .rd_fire_o(unused_rd_fire), .rd_x_o(unused_rd_x)
   );
 
   // ---- backward section ----------------------------------------------------------------------
-  logic vb1_q, out_valid_q;
-  assign ce_b = !out_valid_q || out_ready_i;
-  assign b0   = b0_valid && ce_b;
+  logic vb1_q, out_valid_q, vc_q, ce_b, b0;
+  assign ce_b   = !out_valid_q || out_ready_i;
+  assign ce_c   = !vc_q || ce_b;
+  assign a_fire = a_valid && ce_c;
+  assign b0     = vc_q && ce_b;
+
+  // C: the second cost unit (window of cR, see the header), one register stage
+  logic [FBW-1:0]     a_fwd;
+  logic [CB-1:0]      a_crd, a_cl;
+  logic [7:0]         a_g;
+  logic               a_sol;
+  logic [MaxDisp*CB-1:0] win_q, win_d;
+  logic [DLN*CB-1:0]  next_q;
+  assign a_fwd = a_data[0 +: FBW];
+  assign a_crd = a_data[FBW +: CB];
+  assign a_cl  = a_data[FBW + CB +: CB];
+  assign a_g   = a_data[FBW + 2*CB +: 8];
+  assign a_sol = a_flags[csgm_pkg::FlagSol];   // x = w-1: a row starts
+
+  for (genvar d = 0; d < MaxDisp; d++) begin : g_win
+    if (d < MaxDisp - 1) begin : g_near
+      // a row start: the collected words (the tail in the first row of a pass), then the read word
+      assign win_d[d*CB +: CB] = !a_sol ? win_q[(d+1)*CB +: CB] :
+                                 (XW'(d) < lag_q) ? (a_row0 ? tail_q[d*CB +: CB] : next_q[d*CB +: CB]) : a_crd;
+    end else begin : g_far
+      // the far end takes the read word while it is cR(x - (D-1)), then holds cR(0)
+      assign win_d[d*CB +: CB] = (a_sol || a_x >= lag_q) ? a_crd : win_q[d*CB +: CB];
+    end
+  end
+  logic unused_win0;   // slot 0 is only ever replaced
+  assign unused_win0 = ^win_q[0 +: CB];
+  // x < L: the read word is window word L-1-x of the next row
+  for (genvar k = 0; k < DLN; k++) begin : g_next
+    always_ff @(posedge clk_i) begin
+      if (a_fire && {1'b0, a_x} + (XW+1)'(k + 1) == {1'b0, lag_q}) next_q[k*CB +: CB] <= a_crd;
+    end
+  end
+
+  function automatic logic [CostW-1:0] popcount(input logic [CB-1:0] v);
+    popcount = '0;
+    for (int b = 0; b < CB; b++) popcount = popcount + CostW'(v[b]);
+  endfunction
+  logic [MaxDisp*CostW-1:0] cost_a;
+  always_comb begin
+    for (int d = 0; d < MaxDisp; d++) begin
+      cost_a[d*CostW +: CostW] = (32'(d) < 32'(num_disp_i)) ? popcount(a_cl ^ win_d[d*CB +: CB]) : '0;
+    end
+  end
 
   logic [MaxDisp*CostW-1:0]    cb;
-  logic [MaxDisp*FwdCostW-1:0] fb;
+  logic [FBW-1:0]              fb;
   logic [7:0]                  gb;
-  assign fb = b0_data[0 +: MaxDisp*FwdCostW];
-  assign cb = b0_data[MaxDisp*FwdCostW +: MaxDisp*CostW];
-  assign gb = b0_data[MaxDisp*(FwdCostW+CostW) +: 8];
+  logic [XW-1:0]               b0_x;
+  logic [YW-1:0]               b0_y;
+  logic [csgm_pkg::FlagsW-1:0] b0_flags;
+  logic                        b0_row0;
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) vc_q <= 1'b0;
+    else if (ce_c) vc_q <= a_valid;
+  end
+  always_ff @(posedge clk_i) begin
+    if (a_fire) begin
+      win_q    <= win_d;
+      cb       <= cost_a;
+      fb       <= a_fwd;
+      gb       <= a_g;
+      b0_x     <= a_x;
+      b0_y     <= a_y;
+      b0_flags <= a_flags;
+      b0_row0  <= a_row0;
+    end
+  end
 
+  // the row-below line buffer, read as a pixel enters the path stage (in step with it)
   logic [XW-1:0]  bwd_raddr;
   logic [LBW-1:0] bwd_rd, bwd_wr;
-  assign bwd_raddr = (rd_x == '0) ? width_i - XW'(1) : rd_x - XW'(1);
+  assign bwd_raddr = (a_x == '0) ? width_i - XW'(1) : a_x - XW'(1);
   csgm_ram_sdp #(.Depth(MaxWidth), .Width(LBW)) u_bwd_line (
     .clk_i,
     .we_i   (b0),
     .waddr_i(LAW'(b0_x)),
     .wdata_i(bwd_wr),
-    .re_i   (rd_fire),
+    .re_i   (a_fire),
     .raddr_i(LAW'(bwd_raddr)),
     .rdata_o(bwd_rd)
   );
@@ -389,7 +487,7 @@ module csgm_aggregate #(
     .data_i({out_s_o, out_x_o, out_y_o, out_flags_o})
   );
   always_ff @(posedge clk_i) begin
-    if (rst_ni && p2_build_i) assert (!v0_q && !v1_q && !b0_valid && !vb1_q && !out_valid_q)
+    if (rst_ni && p2_build_i) assert (!v0_q && !v1_q && !a_valid && !vc_q && !vb1_q && !out_valid_q)
       else $error("csgm_aggregate: P2 table rebuilt with a frame inside");
   end
 `endif

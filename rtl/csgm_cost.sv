@@ -1,7 +1,8 @@
 // Stage `cost` (docs/fixed_point.md s3): C(x, y, d) = popcount(cL(x, y) ^ cR(max(x - d, 0), y)) for
 // d < num_disp (lanes d >= num_disp are 0).  The right census words of the row sit in a shift
 // register of MaxDisp slots; at the first pixel of a row every slot is loaded with cR(0, y), which
-// is the left-border clamp.  One register stage.
+// is the left-border clamp.  One register stage.  The census words leave with the costs: the stripe
+// buffer of csgm_aggregate keeps them instead of the costs.
 module csgm_cost #(
   parameter int MaxDisp    = csgm_params_pkg::MaxDisp,
   parameter int CensusBits = csgm_params_pkg::CensusBits,
@@ -20,6 +21,8 @@ module csgm_cost #(
   output logic                        out_valid_o,
   input  logic                        out_ready_i,
   output logic [MaxDisp*CostW-1:0]    out_cost_o,
+  output logic [CensusBits-1:0]       out_cl_o,
+  output logic [CensusBits-1:0]       out_cr_o,
   output logic [7:0]                  out_grey_o,
   output logic [csgm_pkg::FlagsW-1:0] out_flags_o
 );
@@ -67,6 +70,8 @@ module csgm_cost #(
   always_ff @(posedge clk_i) begin
     if (fire) begin
       out_cost_o  <= cost;
+      out_cl_o    <= in_cl_i;
+      out_cr_o    <= in_cr_i;
       out_grey_o  <= in_grey_i;
       out_flags_o <= in_flags_i;
     end
@@ -79,9 +84,9 @@ module csgm_cost #(
   assign out_valid_o = out_valid_q;
 
 `ifndef SYNTHESIS
-  csgm_stream_check #(.Width(MaxDisp*CostW + 8 + csgm_pkg::FlagsW), .Name("cost out")) u_check_out (
+  csgm_stream_check #(.Width(MaxDisp*CostW + 2*CensusBits + 8 + csgm_pkg::FlagsW), .Name("cost out")) u_check_out (
     .clk_i, .rst_ni, .valid_i(out_valid_o), .ready_i(out_ready_i),
-    .data_i({out_cost_o, out_grey_o, out_flags_o})
+    .data_i({out_cost_o, out_cl_o, out_cr_o, out_grey_o, out_flags_o})
   );
 `endif
 endmodule

@@ -281,13 +281,15 @@ module csgm_top #(
 
   logic                     co_v, co_r;
   logic [MaxDisp*CostW-1:0] co_c;
+  logic [CensusBits-1:0]    co_cl, co_cr;
   logic [7:0]               co_g;
   logic [FlagsW-1:0]        co_f;
   csgm_cost u_cost (
     .clk_i, .rst_ni, .num_disp_i(r_nd_q),
     .in_valid_i(ce_v), .in_ready_o(ce_r), .in_cl_i(ce_cl), .in_cr_i(ce_cr), .in_grey_i(ce_g),
     .in_flags_i(ce_f),
-    .out_valid_o(co_v), .out_ready_i(co_r), .out_cost_o(co_c), .out_grey_o(co_g), .out_flags_o(co_f)
+    .out_valid_o(co_v), .out_ready_i(co_r), .out_cost_o(co_c), .out_cl_o(co_cl), .out_cr_o(co_cr),
+    .out_grey_o(co_g), .out_flags_o(co_f)
   );
 
   logic                        ag_v, ag_r;
@@ -298,7 +300,8 @@ module csgm_top #(
   csgm_aggregate u_aggregate (
     .clk_i, .rst_ni, .width_i(r_width_q), .height_i(r_height_q), .num_disp_i(r_nd_q),
     .p1_i(r_p1_q), .p2_i(r_p2_q), .p2_adaptive_i(r_p2a_q), .p2_build_i(build_q), .busy_o(tbl_busy),
-    .in_valid_i(co_v), .in_ready_o(co_r), .in_cost_i(co_c), .in_grey_i(co_g), .in_flags_i(co_f),
+    .in_valid_i(co_v), .in_ready_o(co_r), .in_cost_i(co_c), .in_cl_i(co_cl), .in_cr_i(co_cr),
+    .in_grey_i(co_g), .in_flags_i(co_f),
     .out_valid_o(ag_v), .out_ready_i(ag_r), .out_s_o(ag_s), .out_x_o(ag_x), .out_y_o(ag_y),
     .out_flags_o(ag_f)
   );

@@ -18,6 +18,7 @@ using namespace csgm::rtl;
 
 struct InBeat {
   int c[Cfg::MaxDisp] = {};
+  uint64_t cl = 0, cr = 0;  // the census words (the stripe buffer keeps them instead of C)
   int grey = 0, flags = 0;
 };
 struct OutBeat {
@@ -35,6 +36,8 @@ Bench make_bench(uint64_t seed, const Stalls& st) {
       [](Top& t, bool v, const InBeat& b) {
         t.in_valid_i = v;
         for (int d = 0; d < Cfg::MaxDisp; ++d) set_bits(t.in_cost_i, d * Cfg::CostW, Cfg::CostW, b.c[d]);
+        t.in_cl_i = b.cl;
+        t.in_cr_i = b.cr;
         t.in_grey_i = b.grey;
         t.in_flags_i = b.flags;
       },
@@ -68,6 +71,8 @@ void push_frame(Bench& tb, const ModelFrame<Cfg>& m) {
   for (int i = 0; i < w * h; ++i) {
     InBeat b;
     for (int d = 0; d < Cfg::MaxDisp; ++d) b.c[d] = m.cost[i].c[d];
+    b.cl = m.cost[i].cl;
+    b.cr = m.cost[i].cr;
     b.grey = m.cost[i].grey;
     b.flags = raster_flags(i, w, h);
     tb.src.push(b);
