@@ -159,8 +159,10 @@ MemoryBits memory_bits(const ConfigInfo& c, int w, int nd, int h) {
   // image, once per pass; LR/RL only keep one pixel (registers, not counted).
   const long long vert_paths_per_pass = c.num_paths == 8 ? 3 : 1;
   m.path_lines = 2LL * (vert_paths_per_pass * W * (D * c.path_cost_bits + c.path_cost_bits) + W * 8);
-  // stripe buffer: cost and forward sum for every pixel of the backward pass
-  m.stripe_buffer = static_cast<long long>(c.stripe_buf_rows) * W * D * (c.cost_bits + c.fwd_cost_bits);
+  // stripe buffer, every pixel of the backward pass: the forward sum per lane, the grey value, and
+  // the two census words (census: C is recomputed from them) or C per lane (SAD); docs/rtl.md
+  const long long cost_src = c.cost == "census" ? 2LL * c.census_bits : D * c.cost_bits;
+  m.stripe_buffer = static_cast<long long>(c.stripe_buf_rows) * W * (D * c.fwd_cost_bits + 8 + cost_src);
   // reorder: one stripe of 16-bit words
   m.reorder = static_cast<long long>(c.stripe_rows) * W * 16;
   // lr check (one row of left words and right disparities), median (2 rows), fill (2 rows)

@@ -93,8 +93,8 @@ template <class Cfg>
 inline void store_cost(const CostTok<Cfg>& t, int a, bool row_end, int w, AggregateState<Cfg>& st, Tag<true>) {
   using S = AggregateState<Cfg>;
   const int lag = cr_lag<Cfg>(w);
-  const typename S::CWord cr = static_cast<typename S::CWord>(t.cr);
-  st.sb_cl[a] = static_cast<typename S::CWord>(t.cl);
+  const typename S::CWord& cr = t.cr;
+  st.sb_cl[a] = t.cl;
   st.sb_crd[a] = lag == 0 ? cr : st.cr_dl[lag - 1];
 cr_delay_shift:
   for (int k = S::DL - 1; k >= 1; --k) {
@@ -127,7 +127,8 @@ inline void load_cost(int a, int x, bool row_start, bool pass_first, const Runti
   using S = AggregateState<Cfg>;
   constexpr int D = Cfg::MaxDisp;
   const int lag = cr_lag<Cfg>(rt.width), nd = rt.num_disp;
-  const typename S::CWord in = st.sb_crd[a], cl = st.sb_cl[a];
+  const typename S::CWord& in = st.sb_crd[a];
+  const typename S::CWord& cl = st.sb_cl[a];
   // window of x: at a row start the collected words (or the tail) and the stored word beyond them;
   // else shifted by one, the stored word entering at the far end while it is cR(x - (D - 1))
 cr_window:

@@ -117,7 +117,7 @@ std::string get_value(const Runtime& rt, const std::string& key);
 struct MemoryBits {
   long long census_lines = 0;    // census line buffers, left + right grey
   long long path_lines = 0;      // path line buffers of the vertical/diagonal paths, both passes
-  long long stripe_buffer = 0;   // C + forward sum per pixel, StripeBufRows rows
+  long long stripe_buffer = 0;   // forward sums, grey, census words (SAD: C) per pixel, StripeBufRows rows
   long long reorder = 0;         // disparity reorder buffer (one stripe)
   long long post = 0;            // LR check, median and fill line buffers
   long long total() const { return census_lines + path_lines + stripe_buffer + reorder + post; }
