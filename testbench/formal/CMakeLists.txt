@@ -14,6 +14,11 @@ add_test(NAME Formal.framer.selftest
 add_test(NAME Formal.out_stage COMMAND ${_fv} --jobs out_stage --out ${CMAKE_CURRENT_BINARY_DIR}/out_stage)
 add_test(NAME Formal.out_stage.selftest
          COMMAND ${_fv} --jobs out_stage --no-covers --selftest --timeout 300 --out ${CMAKE_CURRENT_BINARY_DIR}/out_stage_st)
+# the protocol checker csgm_stream_check: no false alarm (sc_sound), no violation unflagged
+# (sc_complete), proved for all depths by pdr, with its 6 mutations: about 10 s
+add_test(NAME Formal.stream_check
+         COMMAND ${_fv} --jobs sc_sound,sc_complete --selftest --out ${CMAKE_CURRENT_BINARY_DIR}/stream_check)
+set_tests_properties(Formal.stream_check PROPERTIES LABELS "formal;rtl" TIMEOUT 300 SKIP_RETURN_CODE 77)
 set_tests_properties(Formal.framer PROPERTIES LABELS "formal;rtl" TIMEOUT 600 SKIP_RETURN_CODE 77)
 set_tests_properties(Formal.framer.selftest Formal.out_stage Formal.out_stage.selftest
                      PROPERTIES LABELS "formal;rtl;full" TIMEOUT 1800 SKIP_RETURN_CODE 77)

@@ -47,27 +47,29 @@ module fv_out_stage #(
   // only with an empty pipeline; P_cfg_only_idle of the framer job)
   always @(*) A_size: assume (32'(width_i) >= MinSize && 32'(width_i) <= MaxWidth &&
                               32'(height_i) >= MinSize && 32'(height_i) <= MaxHeight);
-  always @(posedge clk_i) if (fv_pv && rst_ni) A_size_stable: assume ($stable(width_i) && $stable(height_i) && $stable(median_i));
+  // (combinational, on explicit registers: a clocked assumption would constrain the inputs of a
+  // cycle only from the next one on, too late for the combinational helpers of the median props)
+  reg [XW-1:0] fv_w_was;
+  reg [YW-1:0] fv_h_was;
+  reg          fv_m_was;
+  always @(posedge clk_i) begin
+    fv_w_was <= width_i; fv_h_was <= height_i; fv_m_was <= median_i;
+  end
+  always @(*) if (fv_pv && rst_ni)
+    A_size_stable: assume (width_i == fv_w_was && height_i == fv_h_was && median_i == fv_m_was);
 
   wire in_fire  = in_valid_i && in_ready;
   wire out_fire = out_valid && out_ready_i;
   // observer: beats taken in minus beats sent out since reset (one up/down counter: far easier
-  // for the BMC than two counters), and the output position
+  // for the BMC than two counters).  The output position and P_out_framing are in
+  // csgm_median_props.svh, which sees the stage's internals for its helper invariants.
   reg [7:0]    n_held;
-  reg [XW-1:0] ox;
-  reg [YW-1:0] oy;
-  wire o_eol = ox == width_i - XW'(1);
-  wire o_eof = o_eol && oy == height_i - YW'(1);
   always @(posedge clk_i) begin
     if (!rst_ni) begin
-      n_held <= '0; ox <= '0; oy <= '0;
+      n_held <= '0;
     end else begin
       if (in_fire && !out_fire) n_held <= n_held + 8'd1;
       if (!in_fire && out_fire) n_held <= n_held - 8'd1;
-      if (out_fire) begin
-        ox    <= o_eol ? '0 : ox + XW'(1);
-        if (o_eol) oy <= o_eof ? '0 : oy + YW'(1);
-      end
     end
   end
 
@@ -83,12 +85,6 @@ module fv_out_stage #(
       if (out_valid) P_no_beat_without_input: assert (n_held != 8'd0);
       // P_out_le_in: never more beats out than in (the difference would wrap past 255)
       P_out_le_in: assert (n_held <= 8'd128);
-      // P_out_framing: frames leave with sof on the first beat, eol/eof where the size says
-      if (out_valid)
-        P_out_framing: assert (out_flags[csgm_pkg::FlagSof] == (ox == '0 && oy == '0) &&
-                               out_flags[csgm_pkg::FlagSol] == (ox == '0) &&
-                               out_flags[csgm_pkg::FlagEol] == o_eol &&
-                               out_flags[csgm_pkg::FlagEof] == o_eof);
     end
     if (fv_pv && !fv_rst_was) P_out_reset: assert (!out_valid);
   end

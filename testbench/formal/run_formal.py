@@ -38,9 +38,29 @@ JOBS = {
     # the same with the sizes of the configuration itself (96 x 72, 7-bit counters)
     "framer_cfg": dict(top="csgm_top", rtl="all", extra=[], chparam="", cut=CUT_STAGES),
     # the output stage (csgm_median, m_axis of csgm_top) with an 8x8 line buffer
-    "out_stage": dict(top="fv_out_stage", rtl=["csgm_pkg.sv", "csgm_ram_sdp.sv", "csgm_median.sv"],
+    # inject: property files included at the end of a module in the runner's copy of that RTL file
+    # (Yosys 0.23 has no `bind`); prove: each property is proved for all depths by ABC's pdr with
+    # the job's helper assertions H_* (asserted too, never assumed), the mutants by plain BMC
+    "out_stage": dict(top="fv_out_stage",
+                      rtl=["csgm_pkg.sv", "csgm_ram_sdp.sv", "csgm_delay.sv", "csgm_median.sv"],
                       extra=[os.path.join(HERE, "fv_out_stage.sv")], chparam="", cut=[],
-                      one_by_one=True),
+                      one_by_one=True, prove=True,
+                      inject={"csgm_median.sv": "csgm_median_props.svh"},
+                      # the props' view of the side delay line of the median network (a register of
+                      # a submodule instance: Verilog cannot name it without hierarchical references)
+                      connect=[("dut.fm_side_line", "dut.u_side.genblk1.g_line.line_q")]),
+    # the protocol checker (simulation-only code, read without SYNTHESIS; its `assert ... else
+    # $error` rewritten to labelled assertions): no false alarm on a good stream ...
+    "sc_sound": dict(top="fv_stream_check", rtl=["csgm_stream_check.sv"],
+                     extra=[os.path.join(HERE, "fv_stream_check.sv")], chparam="", cut=[],
+                     one_by_one=True, prove=True, synthesis=False, defines=["FV_SC_SOUND"],
+                     rewrite={"csgm_stream_check.sv": "P_chk_"}),
+    # ... and no violation without an alarm (its assertions assumed: the checker stays silent)
+    "sc_complete": dict(top="fv_stream_check", rtl=["csgm_stream_check.sv"],
+                        extra=[os.path.join(HERE, "fv_stream_check.sv")], chparam="", cut=[],
+                        one_by_one=True, prove=True, synthesis=False,
+                        rewrite={"csgm_stream_check.sv": "K_chk_"},
+                        assume="K_chk_"),
 }
 
 
@@ -103,18 +123,57 @@ class Runner:
         os.makedirs(args.out, exist_ok=True)
 
     # ---- model building ------------------------------------------------------------------------
-    def sources(self, job, rtl_dir):
+    def sources(self, job, rtl_dir, work):
         spec = JOBS[job]
         files = rtl_list() if spec["rtl"] == "all" else spec["rtl"]
-        return [self.pkg] + [os.path.join(rtl_dir, f) for f in files] + spec["extra"]
+        out = [self.pkg]
+        for f in files:
+            path = os.path.join(rtl_dir, f)
+            if f in spec.get("rewrite", {}):
+                # `assert (c) else $error(...);` -> `<prefix><n>: assert (c);`
+                with open(path) as fh:
+                    text = fh.read()
+                n = [0]
+                def label(m):
+                    n[0] += 1
+                    return f"{spec['rewrite'][f]}{n[0] - 1}: assert ({m.group(1)});"
+                text = re.sub(r"\bassert\s*\((.*?)\)\s*else\s*\$error\([^;]*\);", label, text)
+                if n[0] == 0:
+                    raise RuntimeError(f"{path}: no `assert ... else $error` to rewrite")
+                os.makedirs(work, exist_ok=True)
+                path = os.path.join(work, "rw_" + f)
+                with open(path, "w") as fh:
+                    fh.write(text)
+            if f in spec.get("inject", {}):
+                # a copy with `include "<props>" before the last endmodule
+                with open(path) as fh:
+                    text = fh.read()
+                cut = text.rfind("endmodule")
+                if cut < 0:
+                    raise RuntimeError(f"{path}: no endmodule to inject {spec['inject'][f]} into")
+                os.makedirs(work, exist_ok=True)
+                path = os.path.join(work, "inj_" + f)
+                with open(path, "w") as fh:
+                    fh.write(text[:cut] + f'`include "{spec["inject"][f]}"\n' + text[cut:])
+            out.append(path)
+        return out + spec["extra"]
 
-    def build(self, job, work, rtl_dir, keep, defines=()):
-        """Writes work/model.aig (abc) or work/model.smt2 (smtbmc) with only the assertions `keep`."""
+    def defs(self, job, defines):
+        spec = JOBS[job]
+        base = ("SYNTHESIS",) if spec.get("synthesis", True) else ()
+        return " ".join(f"-D{d}" for d in base + tuple(spec.get("defines", [])) + tuple(defines))
+
+    def build(self, job, work, rtl_dir, keep, defines=(), helpers=False):
+        """Writes work/model.aig (abc) or work/model.smt2 (smtbmc) with only the assertions `keep`
+        (and, with helpers, every helper assertion H_* of the job)."""
         spec = JOBS[job]
         os.makedirs(work, exist_ok=True)
-        sel = " ".join(f"n:{k}" for k in keep) + " %u" * (len(keep) - 1)
-        defs = " ".join(f"-D{d}" for d in ("SYNTHESIS",) + tuple(defines))
-        cmds = [f"read_verilog -formal -sv {defs} -I{HERE} " + " ".join(self.sources(job, rtl_dir)),
+        # a label inside a submodule is <instance>.<label> after flatten
+        sel = " ".join(f"n:{k} n:*.{k} %u" for k in keep) + " %u" * (len(keep) - 1)
+        defs = self.defs(job, defines)
+        if helpers:
+            sel += " n:H_* n:*.H_* %u %u"
+        cmds = [f"read_verilog -formal -sv {defs} -I{HERE} " + " ".join(self.sources(job, rtl_dir, work)),
                 f"hierarchy -check -top {spec['top']}"]
         if spec["chparam"]:
             cmds.append(spec["chparam"])
@@ -127,8 +186,14 @@ class Runner:
             cmds.append("delete " + " ".join(f"{spec['top']}/{c}" for c in spec["cut"]))
             cmds.append(f"setundef -undriven -anyseq {spec['top']}")
             cmds.append(f"hierarchy -top {spec['top']}")
-        cmds += ["flatten", "opt -full",
-                 f"select -assert-count {len(keep)} t:$assert {sel} %i",
+        cmds.append("flatten")
+        if spec.get("assume"):
+            cmds.append(f"chformal -assert -assert2assume n:{spec['assume']}* n:*.{spec['assume']}* %u")
+        for lhs, rhs in spec.get("connect", []):
+            cmds += [f"cd {spec['top']}", f"connect -set {lhs} {rhs}", "cd .."]
+        cmds += ["opt -full",
+                 (f"select -assert-min {len(keep)} t:$assert {sel} %i" if helpers else
+                  f"select -assert-count {len(keep)} t:$assert {sel} %i"),
                  f"delete t:$assert {sel} %d", "delete t:$cover", "delete -output",
                  "async2sync", "opt_clean"]
         if self.args.engine == "abc":
@@ -148,9 +213,9 @@ class Runner:
         spec = JOBS[job]
         work = os.path.join(self.args.out, job, "_names")
         os.makedirs(work, exist_ok=True)
-        defs = " ".join(f"-D{d}" for d in ("SYNTHESIS",) + tuple(defines))
+        defs = self.defs(job, defines)
         lst = os.path.join(work, "asserts.txt")
-        cmds = [f"read_verilog -formal -sv {defs} -I{HERE} " + " ".join(self.sources(job, rtl_dir)),
+        cmds = [f"read_verilog -formal -sv {defs} -I{HERE} " + " ".join(self.sources(job, rtl_dir, work)),
                 f"hierarchy -check -top {spec['top']}", "proc", "flatten",
                 f"tee -q -o {lst} select -list t:$assert"]
         r = subprocess.run([self.yosys, "-q", "-p", "; ".join(cmds)], stdout=subprocess.PIPE,
@@ -158,8 +223,8 @@ class Runner:
         if r.returncode != 0:
             raise RuntimeError("yosys failed: " + r.stdout[-500:])
         with open(lst) as f:
-            out = [ln.strip().split("/")[-1] for ln in f if ln.strip()]
-        return sorted(n for n in out if n.startswith(kind))
+            out = [ln.strip().split("/")[-1].split(".")[-1] for ln in f if ln.strip()]
+        return sorted(set(n for n in out if n.startswith(kind)))
 
     # ---- checking ------------------------------------------------------------------------------
     def find_failing(self, job, names, rtl_dir=RTL, defines=(), tag=""):
@@ -171,10 +236,13 @@ class Runner:
         ok, why, _ = self.check(job, names, rtl_dir, defines, tag)
         return names[0], why
 
-    def bmc(self, work):
-        """True when no assertion fails within the depth, False on a counterexample."""
+    def bmc(self, work, prove=False):
+        """True when no assertion fails within the depth (with prove: in any cycle), False on a
+        counterexample."""
         depth = self.args.depth
-        if self.args.engine == "abc":
+        if prove:
+            cmd = [self.abc, "-c", f"read_aiger {work}/model.aig; fold; orpos; pdr -T {self.args.timeout}"]
+        elif self.args.engine == "abc":
             cmd = [self.abc, "-c", f"read_aiger {work}/model.aig; fold; bmc3 -F {depth}"]
         else:
             cmd = [self.smtbmc, "--noprogress", "-s", "z3", "--unroll", "-t", str(depth),
@@ -186,6 +254,13 @@ class Runner:
             raise RuntimeError(f"timeout after {self.args.timeout} s")
         with open(os.path.join(work, "engine.log"), "w") as f:
             f.write(r.stdout)
+        if prove:
+            if re.search(r"Property proved", r.stdout):
+                return True, "proved for all depths (pdr)"
+            m = re.search(r"asserted in frame (\d+)", r.stdout)
+            if m:
+                return False, f"pdr: a property or helper fails in cycle {m.group(1)}"
+            raise RuntimeError("pdr gave no answer: " + r.stdout[-300:])
         if self.args.engine == "abc":
             if re.search(r"No output asserted in (\d+) frames", r.stdout):
                 n = int(re.search(r"No output asserted in (\d+) frames", r.stdout).group(1))
@@ -202,13 +277,14 @@ class Runner:
             return False, f"counterexample {work}/trace.vcd"
         raise RuntimeError("unexpected yosys-smtbmc output: " + r.stdout[-300:])
 
-    def check(self, job, names, rtl_dir=RTL, defines=(), tag=""):
-        """BMC of the assertions `names` together: (passed, why, seconds)."""
+    def check(self, job, names, rtl_dir=RTL, defines=(), tag="", prove=False):
+        """BMC (with prove: pdr with the helpers) of the assertions `names` together:
+        (passed, why, seconds)."""
         label = names[0] if len(names) == 1 else "all"
         work = os.path.join(self.args.out, job, (tag + "_" if tag else "") + label)
         t0 = time.time()
-        self.build(job, work, rtl_dir, names, defines)
-        ok, why = self.bmc(work)
+        self.build(job, work, rtl_dir, names, defines, helpers=prove)
+        ok, why = self.bmc(work, prove)
         return ok, why, time.time() - t0
 
 
@@ -224,6 +300,8 @@ def main():
     ap.add_argument("--timeout", type=int, default=600, help="seconds per check")
     ap.add_argument("--only", default="", help="comma list of property names to check")
     ap.add_argument("--no-covers", action="store_true", help="skip the cover checks")
+    ap.add_argument("--bmc-only", action="store_true",
+                    help="BMC to --depth also for the jobs whose properties are proved by pdr")
     ap.add_argument("--selftest", action="store_true",
                     help="also require every mutation of mutations.txt to be caught")
     args = ap.parse_args()
@@ -244,11 +322,13 @@ def main():
         if JOBS[job].get("one_by_one"):
             # the output stage: single properties are faster than the whole set
             for p in props:
+                prove = JOBS[job].get("prove", False) and not args.bmc_only and args.engine == "abc"
                 try:
-                    ok, why, dt = runner.check(job, [p])
+                    ok, why, dt = runner.check(job, [p], prove=prove)
                 except RuntimeError as e:
                     ok, why, dt = False, str(e), 0.0
-                print(f"{job:10s} {p:26s} {'PASS' if ok else 'FAIL'} depth {args.depth} "
+                print(f"{job:10s} {p:26s} {'PASS' if ok else 'FAIL'} "
+                      f"{'all depths' if prove else f'depth {args.depth}'} "
                       f"{dt:6.1f} s {why}", flush=True)
                 failures += not ok
             props = []
