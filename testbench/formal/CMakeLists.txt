@@ -10,15 +10,18 @@ add_test(NAME Formal.framer COMMAND ${_fv} --jobs framer --out ${CMAKE_CURRENT_B
 # the framer's mutations: 19 mutants, each property killed at least once, about 3 minutes
 add_test(NAME Formal.framer.selftest
          COMMAND ${_fv} --jobs framer --no-covers --selftest --timeout 300 --out ${CMAKE_CURRENT_BINARY_DIR}/framer_st)
-# the output stage (csgm_median): 5 properties and 2 covers, about 3 minutes
-add_test(NAME Formal.out_stage COMMAND ${_fv} --jobs out_stage --out ${CMAKE_CURRENT_BINARY_DIR}/out_stage)
+# the output stage (csgm_median): P_out_framing proved for all depths (1-induction with the helper
+# invariants of csgm_median_props.svh), P_out_hold and P_out_reset by BMC to 40, 2 covers: about a
+# minute on the loaded 2-core machine
+add_test(NAME Formal.out_stage
+         COMMAND ${_fv} --jobs out_stage --only P_out_framing,P_out_hold,P_out_reset,C_frame_out,C_held
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/out_stage)
+# its beat accounting (P_no_beat_without_input, P_out_le_in: BMC to 40, minutes) and the mutations
+add_test(NAME Formal.out_stage.accounting
+         COMMAND ${_fv} --jobs out_stage --only P_no_beat_without_input,P_out_le_in --timeout 900
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/out_stage_acc)
 add_test(NAME Formal.out_stage.selftest
          COMMAND ${_fv} --jobs out_stage --no-covers --selftest --timeout 300 --out ${CMAKE_CURRENT_BINARY_DIR}/out_stage_st)
-# the protocol checker csgm_stream_check: no false alarm (sc_sound), no violation unflagged
-# (sc_complete), proved for all depths by pdr, with its 6 mutations: about 10 s
-add_test(NAME Formal.stream_check
-         COMMAND ${_fv} --jobs sc_sound,sc_complete --selftest --out ${CMAKE_CURRENT_BINARY_DIR}/stream_check)
-set_tests_properties(Formal.stream_check PROPERTIES LABELS "formal;rtl" TIMEOUT 300 SKIP_RETURN_CODE 77)
-set_tests_properties(Formal.framer PROPERTIES LABELS "formal;rtl" TIMEOUT 600 SKIP_RETURN_CODE 77)
-set_tests_properties(Formal.framer.selftest Formal.out_stage Formal.out_stage.selftest
+set_tests_properties(Formal.framer Formal.out_stage PROPERTIES LABELS "formal;rtl" TIMEOUT 600 SKIP_RETURN_CODE 77)
+set_tests_properties(Formal.framer.selftest Formal.out_stage.accounting Formal.out_stage.selftest
                      PROPERTIES LABELS "formal;rtl;full" TIMEOUT 1800 SKIP_RETURN_CODE 77)

@@ -9,6 +9,7 @@ module fv_out_stage #(
   parameter int XW = 4,
   parameter int YW = 4,
   parameter int MinSize = csgm_params_pkg::Min_width,
+  parameter int LayersPerStage = 1,   // csgm_top's value (the median network: 9 register stages)
   parameter int PayW = 2   // the payload (24 bits in csgm_top) only travels along: 2 bits keep the BMC fast
 ) (
   input  logic          clk_i,
@@ -26,7 +27,7 @@ module fv_out_stage #(
   logic [15:0] out_word;
   logic [PayW-1:0] out_pay;
   logic [3:0]  out_flags;
-  csgm_median #(.MaxWidth(MaxWidth), .XW(XW), .YW(YW), .PayW(PayW)) dut (
+  csgm_median #(.MaxWidth(MaxWidth), .XW(XW), .YW(YW), .PayW(PayW), .LayersPerStage(LayersPerStage)) dut (
     .clk_i, .rst_ni, .width_i, .height_i, .median_i,
     .in_valid_i, .in_ready_o(in_ready), .in_word_i, .in_pay_i, .in_sof_i,
     .out_valid_o(out_valid), .out_ready_i, .out_word_o(out_word), .out_pay_o(out_pay),

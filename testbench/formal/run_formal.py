@@ -24,6 +24,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 RTL = os.environ.get("FV_RTL_DIR", os.path.join(ROOT, "rtl"))
 SKIP = 77
+INDUCTION_K = 1   # the out_stage helpers are 1-inductive
 
 CUT_STAGES = ["u_census", "u_cost", "u_aggregate", "u_wta", "u_lr_check", "u_reorder", "u_fill",
               "u_median"]
@@ -44,7 +45,7 @@ JOBS = {
     "out_stage": dict(top="fv_out_stage",
                       rtl=["csgm_pkg.sv", "csgm_ram_sdp.sv", "csgm_delay.sv", "csgm_median.sv"],
                       extra=[os.path.join(HERE, "fv_out_stage.sv")], chparam="", cut=[],
-                      one_by_one=True, prove=True,
+                      one_by_one=True, prove="kind", prove_props=["P_out_framing"],
                       inject={"csgm_median.sv": "csgm_median_props.svh"},
                       # the props' view of the side delay line of the median network (a register of
                       # a submodule instance: Verilog cannot name it without hierarchical references)
@@ -196,6 +197,8 @@ class Runner:
                   f"select -assert-count {len(keep)} t:$assert {sel} %i"),
                  f"delete t:$assert {sel} %d", "delete t:$cover", "delete -output",
                  "async2sync", "opt_clean"]
+        if helpers and spec.get("prove") == "kind":
+            cmds.append(f"write_rtlil {work}/model.il")   # for the induction step (yosys sat)
         if self.args.engine == "abc":
             cmds += ["memory_map", "opt", "techmap", "opt -fast", "dffunmap", "abc -g AND",
                      "opt_clean", f"write_aiger -zinit -map {work}/model.aim {work}/model.aig"]
@@ -236,10 +239,48 @@ class Runner:
         ok, why, _ = self.check(job, names, rtl_dir, defines, tag)
         return names[0], why
 
+    def kind(self, work, steps):
+        """Induction step of a k-induction (yosys sat, every register free): True when the
+        assertions holding in `steps` consecutive cycles imply them in the next one."""
+        log = os.path.join(work, "step.log")
+        cmd = [self.yosys, "-q", "-p", f"read_rtlil {work}/model.il; memory_map; opt -fast; "
+               f"tee -q -o {log} sat -tempinduct -tempinduct-inductonly -prove-asserts -set-assumes "
+               f"-maxsteps {steps}"]
+        try:
+            r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                               timeout=self.args.timeout)
+        except subprocess.TimeoutExpired:
+            raise RuntimeError(f"induction step: timeout after {self.args.timeout} s")
+        with open(log) as f:
+            text = f.read()
+        if "Induction step proven: SUCCESS!" in text:
+            return True
+        if "Reached maximum number of time steps" in text or "failed" in text:
+            return False
+        raise RuntimeError("induction step: unexpected yosys output: " + r.stdout[-300:])
+
     def bmc(self, work, prove=False):
         """True when no assertion fails within the depth (with prove: in any cycle), False on a
         counterexample."""
         depth = self.args.depth
+        if prove == "kind":
+            # k-induction: the step by yosys sat (k = INDUCTION_K), the base by bmc3 from reset
+            # over k + 2 cycles (the BMC of these helpers to 40 cycles is as slow as the plain one)
+            if not self.kind(work, INDUCTION_K):
+                return False, f"not {INDUCTION_K}-inductive (yosys sat: {work}/step.log)"
+            base = INDUCTION_K + 2
+            cmd = [self.abc, "-c", f"read_aiger {work}/model.aig; fold; bmc3 -F {base}"]
+            r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                               timeout=self.args.timeout)
+            with open(os.path.join(work, "engine.log"), "w") as f:
+                f.write(r.stdout)
+            m = re.search(r"No output asserted in (\d+) frames", r.stdout)
+            if m and int(m.group(1)) >= base:
+                return True, f"proved for all depths ({INDUCTION_K}-induction, base {base} cycles)"
+            m = re.search(r"asserted in frame (\d+)", r.stdout)
+            if m:
+                return False, f"base case: a property or helper fails in cycle {m.group(1)}"
+            raise RuntimeError("bmc3 (base case): " + r.stdout[-300:])
         if prove:
             cmd = [self.abc, "-c", f"read_aiger {work}/model.aig; fold; orpos; pdr -T {self.args.timeout}"]
         elif self.args.engine == "abc":
@@ -283,7 +324,7 @@ class Runner:
         label = names[0] if len(names) == 1 else "all"
         work = os.path.join(self.args.out, job, (tag + "_" if tag else "") + label)
         t0 = time.time()
-        self.build(job, work, rtl_dir, names, defines, helpers=prove)
+        self.build(job, work, rtl_dir, names, defines, helpers=bool(prove))
         ok, why = self.bmc(work, prove)
         return ok, why, time.time() - t0
 
@@ -322,7 +363,10 @@ def main():
         if JOBS[job].get("one_by_one"):
             # the output stage: single properties are faster than the whole set
             for p in props:
-                prove = JOBS[job].get("prove", False) and not args.bmc_only and args.engine == "abc"
+                prove = (JOBS[job].get("prove", False) if not args.bmc_only and args.engine == "abc"
+                         else False)
+                if prove and p not in JOBS[job].get("prove_props", [p]):
+                    prove = False   # the job's other properties: BMC to --depth
                 try:
                     ok, why, dt = runner.check(job, [p], prove=prove)
                 except RuntimeError as e:
