@@ -190,7 +190,7 @@ class Runner:
         cmds.append("flatten")
         if spec.get("assume"):
             cmds.append(f"chformal -assert -assert2assume n:{spec['assume']}* n:*.{spec['assume']}* %u")
-        for lhs, rhs in spec.get("connect", []):
+        for lhs, rhs in (spec.get("connect", []) if helpers else []):   # only the helpers use them
             cmds += [f"cd {spec['top']}", f"connect -set {lhs} {rhs}", "cd .."]
         cmds += ["opt -full",
                  (f"select -assert-min {len(keep)} t:$assert {sel} %i" if helpers else
