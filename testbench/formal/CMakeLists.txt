@@ -1,5 +1,6 @@
 # Bounded proofs of the stream glue (docs/formal.md): label `formal`.  Yosys reads the properties
-# (read_verilog -formal), ABC's bmc3 checks them to 40 cycles from reset; the self-tests apply the
+# (read_verilog -formal), ABC's bmc3 checks them to 40 cycles from reset (some are proved for all
+# depths: induction, pdr); the self-tests apply the
 # mutations of mutations.txt and require each named property to fail.  Without yosys / yosys-abc
 # the tests report SKIPPED (exit code 77).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -22,6 +23,10 @@ add_test(NAME Formal.out_stage.accounting
                  --out ${CMAKE_CURRENT_BINARY_DIR}/out_stage_acc)
 add_test(NAME Formal.out_stage.selftest
          COMMAND ${_fv} --jobs out_stage --no-covers --selftest --timeout 300 --out ${CMAKE_CURRENT_BINARY_DIR}/out_stage_st)
-set_tests_properties(Formal.framer Formal.out_stage PROPERTIES LABELS "formal;rtl" TIMEOUT 600 SKIP_RETURN_CODE 77)
+# the protocol checker csgm_stream_check: no false alarm (sc_sound), no violation unflagged
+# (sc_complete), proved for all depths by pdr, 2 covers, its 6 mutations: about 10 s
+add_test(NAME Formal.stream_check
+         COMMAND ${_fv} --jobs sc_sound,sc_complete --selftest --out ${CMAKE_CURRENT_BINARY_DIR}/stream_check)
+set_tests_properties(Formal.framer Formal.out_stage Formal.stream_check PROPERTIES LABELS "formal;rtl" TIMEOUT 600 SKIP_RETURN_CODE 77)
 set_tests_properties(Formal.framer.selftest Formal.out_stage.accounting Formal.out_stage.selftest
                      PROPERTIES LABELS "formal;rtl;full" TIMEOUT 1800 SKIP_RETURN_CODE 77)
