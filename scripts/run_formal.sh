@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Bounded proofs of the stream glue (docs/formal.md): configures build/ if needed (the generated
 # parameter packages), then runs testbench/formal/run_formal.py with the given options, e.g.
-#   scripts/run_formal.sh                        # framer and output stage, 40 cycles, with covers
+#   scripts/run_formal.sh                        # framer, output stage, protocol checker, with covers
 #   scripts/run_formal.sh --selftest             # plus every mutation of mutations.txt
 #   scripts/run_formal.sh --jobs framer --depth 60
 #   scripts/run_formal.sh --engine smtbmc --jobs framer --only P_cstream   # yosys-smtbmc + z3

@@ -5,6 +5,9 @@ Each job reads the RTL with Yosys (`read_verilog -formal -sv`), keeps one assert
 checks it by bounded model checking from reset:
   --engine abc     (default) Yosys writes an AIGER model, ABC's bmc3 (yosys-abc) checks it
   --engine smtbmc  Yosys writes SMT2, yosys-smtbmc checks it with z3
+Properties a job lists under `prove` are proved for all depths instead, together with the job's
+helper assertions H_*: by k-induction (yosys sat -tempinduct for the step, bmc3 for the base) or by
+ABC's pdr.
 Covers (C_*) are checked as reachable: the BMC of their negation must fail.
 --selftest applies every mutation of mutations.txt to a copy of the RTL and requires the property
 it names to fail (so no property can pass vacuously).
@@ -335,7 +338,7 @@ def main():
                     help="generated parameter packages (<build>/generated)")
     ap.add_argument("--config", default="small", help="configuration package (default small)")
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "formal"), help="work folder")
-    ap.add_argument("--jobs", default="framer,out_stage", help="comma list of: " + ",".join(JOBS))
+    ap.add_argument("--jobs", default="framer,out_stage,sc_sound,sc_complete", help="comma list of: " + ",".join(JOBS))
     ap.add_argument("--depth", type=int, default=40, help="BMC depth in cycles (default 40)")
     ap.add_argument("--engine", choices=["abc", "smtbmc"], default="abc")
     ap.add_argument("--timeout", type=int, default=600, help="seconds per check")
