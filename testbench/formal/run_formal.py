@@ -48,7 +48,7 @@ JOBS = {
     "out_stage": dict(top="fv_out_stage",
                       rtl=["csgm_pkg.sv", "csgm_ram_sdp.sv", "csgm_delay.sv", "csgm_median.sv"],
                       extra=[os.path.join(HERE, "fv_out_stage.sv")], chparam="", cut=[],
-                      one_by_one=True, prove="kind", prove_props=["P_out_framing"],
+                      one_by_one=True, prove="kind", prove_props=["P_out_framing"], cover_depth=60,
                       inject={"csgm_median.sv": "csgm_median_props.svh"},
                       # the props' view of the side delay line of the median network (a register of
                       # a submodule instance: Verilog cannot name it without hierarchical references)
@@ -397,6 +397,10 @@ def main():
         if not args.no_covers:
             covers = [c for c in runner.names(job, RTL, "C_", ("FV_COVER_AS_ASSERT",))
                       if not only or c in only]
+            depth = args.depth
+            # a job's covers may need more cycles than its properties (a whole frame through the
+            # pipelined median: about 45)
+            args.depth = max(depth, JOBS[job].get("cover_depth", 0))
             for c in covers:
                 try:
                     ok, why, dt = runner.check(job, [c], defines=("FV_COVER_AS_ASSERT",), tag="cover")
@@ -406,6 +410,7 @@ def main():
                 print(f"{job:10s} {c:26s} {'REACHED' if reached else 'UNREACHED'} "
                       f"{'within' if reached else 'in'} {args.depth} {dt:6.1f} s {why}", flush=True)
                 failures += not reached
+            args.depth = depth
     if args.selftest:
         muts = [m for m in read_mutations(os.path.join(HERE, "mutations.txt")) if m["job"] in jobs]
         killed = {}
