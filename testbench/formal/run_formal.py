@@ -5,6 +5,9 @@ Each job reads the RTL with Yosys (`read_verilog -formal -sv`), keeps one assert
 checks it by bounded model checking from reset:
   --engine abc     (default) Yosys writes an AIGER model, ABC's bmc3 (yosys-abc) checks it
   --engine smtbmc  Yosys writes SMT2, yosys-smtbmc checks it with z3
+Properties a job lists under `prove` are proved for all depths instead, together with the job's
+helper assertions H_*: by k-induction (yosys sat -tempinduct for the step, bmc3 for the base) or by
+ABC's pdr.
 Covers (C_*) are checked as reachable: the BMC of their negation must fail.
 --selftest applies every mutation of mutations.txt to a copy of the RTL and requires the property
 it names to fail (so no property can pass vacuously).
@@ -24,6 +27,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 RTL = os.environ.get("FV_RTL_DIR", os.path.join(ROOT, "rtl"))
 SKIP = 77
+INDUCTION_K = 1   # the out_stage helpers are 1-inductive
 
 CUT_STAGES = ["u_census", "u_cost", "u_aggregate", "u_wta", "u_lr_check", "u_reorder", "u_fill",
               "u_median"]
@@ -38,9 +42,29 @@ JOBS = {
     # the same with the sizes of the configuration itself (96 x 72, 7-bit counters)
     "framer_cfg": dict(top="csgm_top", rtl="all", extra=[], chparam="", cut=CUT_STAGES),
     # the output stage (csgm_median, m_axis of csgm_top) with an 8x8 line buffer
-    "out_stage": dict(top="fv_out_stage", rtl=["csgm_pkg.sv", "csgm_ram_sdp.sv", "csgm_median.sv"],
+    # inject: property files included at the end of a module in the runner's copy of that RTL file
+    # (Yosys 0.23 has no `bind`); prove: each property is proved for all depths by ABC's pdr with
+    # the job's helper assertions H_* (asserted too, never assumed), the mutants by plain BMC
+    "out_stage": dict(top="fv_out_stage",
+                      rtl=["csgm_pkg.sv", "csgm_ram_sdp.sv", "csgm_delay.sv", "csgm_median.sv"],
                       extra=[os.path.join(HERE, "fv_out_stage.sv")], chparam="", cut=[],
-                      one_by_one=True),
+                      one_by_one=True, prove="kind", prove_props=["P_out_framing"], cover_depth=60,
+                      inject={"csgm_median.sv": "csgm_median_props.svh"},
+                      # the props' view of the side delay line of the median network (a register of
+                      # a submodule instance: Verilog cannot name it without hierarchical references)
+                      connect=[("dut.fm_side_line", "dut.u_side.genblk1.g_line.line_q")]),
+    # the protocol checker (simulation-only code, read without SYNTHESIS; its `assert ... else
+    # $error` rewritten to labelled assertions): no false alarm on a good stream ...
+    "sc_sound": dict(top="fv_stream_check", rtl=["csgm_stream_check.sv"],
+                     extra=[os.path.join(HERE, "fv_stream_check.sv")], chparam="", cut=[],
+                     one_by_one=True, prove=True, synthesis=False, defines=["FV_SC_SOUND"],
+                     rewrite={"csgm_stream_check.sv": "P_chk_"}),
+    # ... and no violation without an alarm (its assertions assumed: the checker stays silent)
+    "sc_complete": dict(top="fv_stream_check", rtl=["csgm_stream_check.sv"],
+                        extra=[os.path.join(HERE, "fv_stream_check.sv")], chparam="", cut=[],
+                        one_by_one=True, prove=True, synthesis=False,
+                        rewrite={"csgm_stream_check.sv": "K_chk_"},
+                        assume="K_chk_"),
 }
 
 
@@ -103,18 +127,57 @@ class Runner:
         os.makedirs(args.out, exist_ok=True)
 
     # ---- model building ------------------------------------------------------------------------
-    def sources(self, job, rtl_dir):
+    def sources(self, job, rtl_dir, work):
         spec = JOBS[job]
         files = rtl_list() if spec["rtl"] == "all" else spec["rtl"]
-        return [self.pkg] + [os.path.join(rtl_dir, f) for f in files] + spec["extra"]
+        out = [self.pkg]
+        for f in files:
+            path = os.path.join(rtl_dir, f)
+            if f in spec.get("rewrite", {}):
+                # `assert (c) else $error(...);` -> `<prefix><n>: assert (c);`
+                with open(path) as fh:
+                    text = fh.read()
+                n = [0]
+                def label(m):
+                    n[0] += 1
+                    return f"{spec['rewrite'][f]}{n[0] - 1}: assert ({m.group(1)});"
+                text = re.sub(r"\bassert\s*\((.*?)\)\s*else\s*\$error\([^;]*\);", label, text)
+                if n[0] == 0:
+                    raise RuntimeError(f"{path}: no `assert ... else $error` to rewrite")
+                os.makedirs(work, exist_ok=True)
+                path = os.path.join(work, "rw_" + f)
+                with open(path, "w") as fh:
+                    fh.write(text)
+            if f in spec.get("inject", {}):
+                # a copy with `include "<props>" before the last endmodule
+                with open(path) as fh:
+                    text = fh.read()
+                cut = text.rfind("endmodule")
+                if cut < 0:
+                    raise RuntimeError(f"{path}: no endmodule to inject {spec['inject'][f]} into")
+                os.makedirs(work, exist_ok=True)
+                path = os.path.join(work, "inj_" + f)
+                with open(path, "w") as fh:
+                    fh.write(text[:cut] + f'`include "{spec["inject"][f]}"\n' + text[cut:])
+            out.append(path)
+        return out + spec["extra"]
 
-    def build(self, job, work, rtl_dir, keep, defines=()):
-        """Writes work/model.aig (abc) or work/model.smt2 (smtbmc) with only the assertions `keep`."""
+    def defs(self, job, defines):
+        spec = JOBS[job]
+        base = ("SYNTHESIS",) if spec.get("synthesis", True) else ()
+        return " ".join(f"-D{d}" for d in base + tuple(spec.get("defines", [])) + tuple(defines))
+
+    def build(self, job, work, rtl_dir, keep, defines=(), helpers=False):
+        """Writes work/model.aig (abc) or work/model.smt2 (smtbmc) with only the assertions `keep`
+        (and, with helpers, every helper assertion H_* of the job)."""
         spec = JOBS[job]
         os.makedirs(work, exist_ok=True)
-        sel = " ".join(f"n:{k}" for k in keep) + " %u" * (len(keep) - 1)
-        defs = " ".join(f"-D{d}" for d in ("SYNTHESIS",) + tuple(defines))
-        cmds = [f"read_verilog -formal -sv {defs} -I{HERE} " + " ".join(self.sources(job, rtl_dir)),
+        # a label inside a submodule is <instance>.<label> after flatten
+        sel = " ".join(f"n:{k} n:*.{k} %u" for k in keep) + " %u" * (len(keep) - 1)
+        defs = self.defs(job, defines)
+        if helpers:
+            sel += " n:H_* n:*.H_* %u %u"
+        cmds = [f"read_verilog -formal -sv {defs} -I{HERE} " + " ".join(self.sources(job, rtl_dir, work)),
                 f"hierarchy -check -top {spec['top']}"]
         if spec["chparam"]:
             cmds.append(spec["chparam"])
@@ -127,10 +190,18 @@ class Runner:
             cmds.append("delete " + " ".join(f"{spec['top']}/{c}" for c in spec["cut"]))
             cmds.append(f"setundef -undriven -anyseq {spec['top']}")
             cmds.append(f"hierarchy -top {spec['top']}")
-        cmds += ["flatten", "opt -full",
-                 f"select -assert-count {len(keep)} t:$assert {sel} %i",
+        cmds.append("flatten")
+        if spec.get("assume"):
+            cmds.append(f"chformal -assert -assert2assume n:{spec['assume']}* n:*.{spec['assume']}* %u")
+        for lhs, rhs in (spec.get("connect", []) if helpers else []):   # only the helpers use them
+            cmds += [f"cd {spec['top']}", f"connect -set {lhs} {rhs}", "cd .."]
+        cmds += ["opt -full",
+                 (f"select -assert-min {len(keep)} t:$assert {sel} %i" if helpers else
+                  f"select -assert-count {len(keep)} t:$assert {sel} %i"),
                  f"delete t:$assert {sel} %d", "delete t:$cover", "delete -output",
                  "async2sync", "opt_clean"]
+        if helpers and spec.get("prove") == "kind":
+            cmds.append(f"write_rtlil {work}/model.il")   # for the induction step (yosys sat)
         if self.args.engine == "abc":
             cmds += ["memory_map", "opt", "techmap", "opt -fast", "dffunmap", "abc -g AND",
                      "opt_clean", f"write_aiger -zinit -map {work}/model.aim {work}/model.aig"]
@@ -148,9 +219,9 @@ class Runner:
         spec = JOBS[job]
         work = os.path.join(self.args.out, job, "_names")
         os.makedirs(work, exist_ok=True)
-        defs = " ".join(f"-D{d}" for d in ("SYNTHESIS",) + tuple(defines))
+        defs = self.defs(job, defines)
         lst = os.path.join(work, "asserts.txt")
-        cmds = [f"read_verilog -formal -sv {defs} -I{HERE} " + " ".join(self.sources(job, rtl_dir)),
+        cmds = [f"read_verilog -formal -sv {defs} -I{HERE} " + " ".join(self.sources(job, rtl_dir, work)),
                 f"hierarchy -check -top {spec['top']}", "proc", "flatten",
                 f"tee -q -o {lst} select -list t:$assert"]
         r = subprocess.run([self.yosys, "-q", "-p", "; ".join(cmds)], stdout=subprocess.PIPE,
@@ -158,8 +229,8 @@ class Runner:
         if r.returncode != 0:
             raise RuntimeError("yosys failed: " + r.stdout[-500:])
         with open(lst) as f:
-            out = [ln.strip().split("/")[-1] for ln in f if ln.strip()]
-        return sorted(n for n in out if n.startswith(kind))
+            out = [ln.strip().split("/")[-1].split(".")[-1] for ln in f if ln.strip()]
+        return sorted(set(n for n in out if n.startswith(kind)))
 
     # ---- checking ------------------------------------------------------------------------------
     def find_failing(self, job, names, rtl_dir=RTL, defines=(), tag=""):
@@ -171,10 +242,51 @@ class Runner:
         ok, why, _ = self.check(job, names, rtl_dir, defines, tag)
         return names[0], why
 
-    def bmc(self, work):
-        """True when no assertion fails within the depth, False on a counterexample."""
+    def kind(self, work, steps):
+        """Induction step of a k-induction (yosys sat, every register free): True when the
+        assertions holding in `steps` consecutive cycles imply them in the next one."""
+        log = os.path.join(work, "step.log")
+        cmd = [self.yosys, "-q", "-p", f"read_rtlil {work}/model.il; memory_map; opt -fast; "
+               f"tee -q -o {log} sat -tempinduct -tempinduct-inductonly -prove-asserts -set-assumes "
+               f"-maxsteps {steps}"]
+        try:
+            r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                               timeout=self.args.timeout)
+        except subprocess.TimeoutExpired:
+            raise RuntimeError(f"induction step: timeout after {self.args.timeout} s")
+        with open(log) as f:
+            text = f.read()
+        if "Induction step proven: SUCCESS!" in text:
+            return True
+        if "Reached maximum number of time steps" in text or "failed" in text:
+            return False
+        raise RuntimeError("induction step: unexpected yosys output: " + r.stdout[-300:])
+
+    def bmc(self, work, prove=False):
+        """True when no assertion fails within the depth (with prove: in any cycle), False on a
+        counterexample."""
         depth = self.args.depth
-        if self.args.engine == "abc":
+        if prove == "kind":
+            # k-induction: the step by yosys sat (k = INDUCTION_K), the base by bmc3 from reset
+            # over k + 2 cycles (the BMC of these helpers to 40 cycles is as slow as the plain one)
+            if not self.kind(work, INDUCTION_K):
+                return False, f"not {INDUCTION_K}-inductive (yosys sat: {work}/step.log)"
+            base = INDUCTION_K + 2
+            cmd = [self.abc, "-c", f"read_aiger {work}/model.aig; fold; bmc3 -F {base}"]
+            r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                               timeout=self.args.timeout)
+            with open(os.path.join(work, "engine.log"), "w") as f:
+                f.write(r.stdout)
+            m = re.search(r"No output asserted in (\d+) frames", r.stdout)
+            if m and int(m.group(1)) >= base:
+                return True, f"proved for all depths ({INDUCTION_K}-induction, base {base} cycles)"
+            m = re.search(r"asserted in frame (\d+)", r.stdout)
+            if m:
+                return False, f"base case: a property or helper fails in cycle {m.group(1)}"
+            raise RuntimeError("bmc3 (base case): " + r.stdout[-300:])
+        if prove:
+            cmd = [self.abc, "-c", f"read_aiger {work}/model.aig; fold; orpos; pdr -T {self.args.timeout}"]
+        elif self.args.engine == "abc":
             cmd = [self.abc, "-c", f"read_aiger {work}/model.aig; fold; bmc3 -F {depth}"]
         else:
             cmd = [self.smtbmc, "--noprogress", "-s", "z3", "--unroll", "-t", str(depth),
@@ -186,6 +298,13 @@ class Runner:
             raise RuntimeError(f"timeout after {self.args.timeout} s")
         with open(os.path.join(work, "engine.log"), "w") as f:
             f.write(r.stdout)
+        if prove:
+            if re.search(r"Property proved", r.stdout):
+                return True, "proved for all depths (pdr)"
+            m = re.search(r"asserted in frame (\d+)", r.stdout)
+            if m:
+                return False, f"pdr: a property or helper fails in cycle {m.group(1)}"
+            raise RuntimeError("pdr gave no answer: " + r.stdout[-300:])
         if self.args.engine == "abc":
             if re.search(r"No output asserted in (\d+) frames", r.stdout):
                 n = int(re.search(r"No output asserted in (\d+) frames", r.stdout).group(1))
@@ -202,13 +321,14 @@ class Runner:
             return False, f"counterexample {work}/trace.vcd"
         raise RuntimeError("unexpected yosys-smtbmc output: " + r.stdout[-300:])
 
-    def check(self, job, names, rtl_dir=RTL, defines=(), tag=""):
-        """BMC of the assertions `names` together: (passed, why, seconds)."""
+    def check(self, job, names, rtl_dir=RTL, defines=(), tag="", prove=False):
+        """BMC (with prove: pdr with the helpers) of the assertions `names` together:
+        (passed, why, seconds)."""
         label = names[0] if len(names) == 1 else "all"
         work = os.path.join(self.args.out, job, (tag + "_" if tag else "") + label)
         t0 = time.time()
-        self.build(job, work, rtl_dir, names, defines)
-        ok, why = self.bmc(work)
+        self.build(job, work, rtl_dir, names, defines, helpers=bool(prove))
+        ok, why = self.bmc(work, prove)
         return ok, why, time.time() - t0
 
 
@@ -218,12 +338,14 @@ def main():
                     help="generated parameter packages (<build>/generated)")
     ap.add_argument("--config", default="small", help="configuration package (default small)")
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "formal"), help="work folder")
-    ap.add_argument("--jobs", default="framer,out_stage", help="comma list of: " + ",".join(JOBS))
+    ap.add_argument("--jobs", default="framer,out_stage,sc_sound,sc_complete", help="comma list of: " + ",".join(JOBS))
     ap.add_argument("--depth", type=int, default=40, help="BMC depth in cycles (default 40)")
     ap.add_argument("--engine", choices=["abc", "smtbmc"], default="abc")
     ap.add_argument("--timeout", type=int, default=600, help="seconds per check")
     ap.add_argument("--only", default="", help="comma list of property names to check")
     ap.add_argument("--no-covers", action="store_true", help="skip the cover checks")
+    ap.add_argument("--bmc-only", action="store_true",
+                    help="BMC to --depth also for the jobs whose properties are proved by pdr")
     ap.add_argument("--selftest", action="store_true",
                     help="also require every mutation of mutations.txt to be caught")
     args = ap.parse_args()
@@ -244,11 +366,16 @@ def main():
         if JOBS[job].get("one_by_one"):
             # the output stage: single properties are faster than the whole set
             for p in props:
+                prove = (JOBS[job].get("prove", False) if not args.bmc_only and args.engine == "abc"
+                         else False)
+                if prove and p not in JOBS[job].get("prove_props", [p]):
+                    prove = False   # the job's other properties: BMC to --depth
                 try:
-                    ok, why, dt = runner.check(job, [p])
+                    ok, why, dt = runner.check(job, [p], prove=prove)
                 except RuntimeError as e:
                     ok, why, dt = False, str(e), 0.0
-                print(f"{job:10s} {p:26s} {'PASS' if ok else 'FAIL'} depth {args.depth} "
+                print(f"{job:10s} {p:26s} {'PASS' if ok else 'FAIL'} "
+                      f"{'all depths' if prove else f'depth {args.depth}'} "
                       f"{dt:6.1f} s {why}", flush=True)
                 failures += not ok
             props = []
@@ -270,6 +397,10 @@ def main():
         if not args.no_covers:
             covers = [c for c in runner.names(job, RTL, "C_", ("FV_COVER_AS_ASSERT",))
                       if not only or c in only]
+            depth = args.depth
+            # a job's covers may need more cycles than its properties (a whole frame through the
+            # pipelined median: about 45)
+            args.depth = max(depth, JOBS[job].get("cover_depth", 0))
             for c in covers:
                 try:
                     ok, why, dt = runner.check(job, [c], defines=("FV_COVER_AS_ASSERT",), tag="cover")
@@ -279,6 +410,7 @@ def main():
                 print(f"{job:10s} {c:26s} {'REACHED' if reached else 'UNREACHED'} "
                       f"{'within' if reached else 'in'} {args.depth} {dt:6.1f} s {why}", flush=True)
                 failures += not reached
+            args.depth = depth
     if args.selftest:
         muts = [m for m in read_mutations(os.path.join(HERE, "mutations.txt")) if m["job"] in jobs]
         killed = {}
