@@ -32,9 +32,11 @@ std::string config_names() {
 }
 
 const std::vector<std::string>& runtime_keys() {
-  static const std::vector<std::string> k = {"width",      "height",   "num_disp", "p1",      "p2",
-                                             "p2_adaptive", "uniqueness", "lr_check", "lr_tol",
-                                             "subpixel",   "median",   "fill"};
+  static const std::vector<std::string> k = [] {
+    std::vector<std::string> v;
+    for (const auto& key : runtime_key_table()) v.push_back(key.name);
+    return v;
+  }();
   return k;
 }
 
@@ -82,48 +84,26 @@ std::string validate(const ConfigInfo& c, const Runtime& rt) {
 }
 
 std::string set_value(const ConfigInfo& c, Runtime& rt, const std::string& key, const std::string& value) {
-  struct IntKey {
-    const char* name;
-    int Runtime::*field;
-    IntRange ConfigInfo::*range;
-  };
-  static const IntKey ints[] = {
-      {"width", &Runtime::width, &ConfigInfo::r_width},
-      {"height", &Runtime::height, &ConfigInfo::r_height},
-      {"num_disp", &Runtime::num_disp, &ConfigInfo::r_num_disp},
-      {"p1", &Runtime::p1, &ConfigInfo::r_p1},
-      {"p2", &Runtime::p2, &ConfigInfo::r_p2},
-      {"uniqueness", &Runtime::uniqueness, &ConfigInfo::r_uniqueness},
-      {"lr_tol", &Runtime::lr_tol, &ConfigInfo::r_lr_tol},
-  };
-  struct BoolKey {
-    const char* name;
-    bool Runtime::*field;
-  };
-  static const BoolKey bools[] = {{"p2_adaptive", &Runtime::p2_adaptive}, {"lr_check", &Runtime::lr_check},
-                                  {"subpixel", &Runtime::subpixel},       {"median", &Runtime::median},
-                                  {"fill", &Runtime::fill}};
-  for (const auto& k : ints) {
-    if (key != k.name) continue;
-    int v = 0;
-    IntRange r = c.*(k.range);
-    if (!parse_int(value, v))
-      return key + " = '" + value + "' is not an integer (allowed: " + std::to_string(r.lo) + ".." +
-             std::to_string(r.hi) + ")";
-    if (v < r.lo || v > r.hi)
-      return key + " = " + value + " is out of range (allowed: " + std::to_string(r.lo) + ".." + std::to_string(r.hi) +
-             " in configuration '" + c.name + "')";
-    if (key == "num_disp" && v % c.disp_step != 0)
-      return "num_disp = " + value + " is not allowed by configuration '" + c.name + "' (allowed: " +
-             std::to_string(r.lo) + ".." + std::to_string(r.hi) + " in steps of " + std::to_string(c.disp_step) + ")";
-    rt.*(k.field) = v;
-    return "";
-  }
-  for (const auto& k : bools) {
-    if (key != k.name) continue;
+  if (const RuntimeKey* k = find_runtime_key(key)) {
+    if (k->int_field) {
+      int v = 0;
+      IntRange r = c.*(k->range);
+      if (!parse_int(value, v))
+        return key + " = '" + value + "' is not an integer (allowed: " + std::to_string(r.lo) + ".." +
+               std::to_string(r.hi) + ")";
+      if (v < r.lo || v > r.hi)
+        return key + " = " + value + " is out of range (allowed: " + std::to_string(r.lo) + ".." +
+               std::to_string(r.hi) + " in configuration '" + c.name + "')";
+      if (key == "num_disp" && v % c.disp_step != 0)
+        return "num_disp = " + value + " is not allowed by configuration '" + c.name + "' (allowed: " +
+               std::to_string(r.lo) + ".." + std::to_string(r.hi) + " in steps of " + std::to_string(c.disp_step) +
+               ")";
+      rt.*(k->int_field) = v;
+      return "";
+    }
     bool v = false;
     if (!parse_bool(value, v)) return key + " = '" + value + "' is not a switch (allowed: true/false, on/off, 1/0)";
-    rt.*(k.field) = v;
+    rt.*(k->bool_field) = v;
     return "";
   }
   std::string known;
@@ -132,20 +112,10 @@ std::string set_value(const ConfigInfo& c, Runtime& rt, const std::string& key, 
 }
 
 std::string get_value(const Runtime& rt, const std::string& key) {
-  auto b = [](bool v) { return std::string(v ? "true" : "false"); };
-  if (key == "width") return std::to_string(rt.width);
-  if (key == "height") return std::to_string(rt.height);
-  if (key == "num_disp") return std::to_string(rt.num_disp);
-  if (key == "p1") return std::to_string(rt.p1);
-  if (key == "p2") return std::to_string(rt.p2);
-  if (key == "p2_adaptive") return b(rt.p2_adaptive);
-  if (key == "uniqueness") return std::to_string(rt.uniqueness);
-  if (key == "lr_check") return b(rt.lr_check);
-  if (key == "lr_tol") return std::to_string(rt.lr_tol);
-  if (key == "subpixel") return b(rt.subpixel);
-  if (key == "median") return b(rt.median);
-  if (key == "fill") return b(rt.fill);
-  return "";
+  const RuntimeKey* k = find_runtime_key(key);
+  if (!k) return "";
+  if (k->int_field) return std::to_string(rt.*(k->int_field));
+  return rt.*(k->bool_field) ? "true" : "false";
 }
 
 MemoryBits memory_bits(const ConfigInfo& c, int w, int nd, int h) {

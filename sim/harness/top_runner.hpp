@@ -10,13 +10,19 @@
 #include <vector>
 
 #include "csgm/engine.hpp"
+#include "csgm_pkg.hpp"
 #include "rtl_driver.hpp"
 #include "stream.hpp"
 
 namespace csgm::rtl {
 
-/// Status bits of csgm_top (csgm_pkg Err*).
-enum TopError : int { kErrShortLine = 1, kErrLongLine = 2, kErrMissingSof = 4, kErrEarlySof = 8, kErrCfg = 16 };
+/// Status bits of csgm_top (csgm_pkg Err*, generated into csgm_pkg.hpp).
+using rtl_pkg::TopError;
+using rtl_pkg::kErrShortLine;
+using rtl_pkg::kErrLongLine;
+using rtl_pkg::kErrMissingSof;
+using rtl_pkg::kErrEarlySof;
+using rtl_pkg::kErrCfg;
 
 struct AxisIn {
   uint8_t left = 0, right = 0;
@@ -120,18 +126,10 @@ class TopRunner {
   bool configure(const Runtime& rt, uint64_t max_cycles = 50000000) {
     clear_ = true;
     drv.tick();
-    drv->cfg_width_i = rt.width;
-    drv->cfg_height_i = rt.height;
-    drv->cfg_num_disp_i = rt.num_disp;
-    drv->cfg_p1_i = rt.p1;
-    drv->cfg_p2_i = rt.p2;
-    drv->cfg_p2_adaptive_i = rt.p2_adaptive;
-    drv->cfg_uniqueness_i = rt.uniqueness;
-    drv->cfg_lr_check_i = rt.lr_check;
-    drv->cfg_lr_tol_i = rt.lr_tol;
-    drv->cfg_subpixel_i = rt.subpixel;
-    drv->cfg_median_i = rt.median;
-    drv->cfg_fill_i = rt.fill;
+    // one cfg_<key>_i port per runtime key
+#define CSGM_SET_CFG_PORT(k) drv->cfg_##k##_i = rt.k;
+    CSGM_FOR_EACH_RUNTIME_KEY(CSGM_SET_CFG_PORT, CSGM_SET_CFG_PORT)
+#undef CSGM_SET_CFG_PORT
     drv->cfg_valid_i = 1;
     bool taken = false;
     for (uint64_t i = 0; i < max_cycles && !taken; ++i) {

@@ -82,20 +82,20 @@ class AxiRunner {
 };
 
 /// The driver's configuration from the model's runtime values.
+// the C driver's status bits (sw/csgm_driver.h, plain C, written by hand) are csgm_pkg's Err*
+static_assert(CSGM_ERR_SHORT_LINE == unsigned(rtl_pkg::kErrShortLine), "csgm_driver.h CSGM_ERR_SHORT_LINE");
+static_assert(CSGM_ERR_LONG_LINE == unsigned(rtl_pkg::kErrLongLine), "csgm_driver.h CSGM_ERR_LONG_LINE");
+static_assert(CSGM_ERR_NO_SOF == unsigned(rtl_pkg::kErrMissingSof), "csgm_driver.h CSGM_ERR_NO_SOF");
+static_assert(CSGM_ERR_EARLY_SOF == unsigned(rtl_pkg::kErrEarlySof), "csgm_driver.h CSGM_ERR_EARLY_SOF");
+static_assert(CSGM_ERR_CFG == unsigned(rtl_pkg::kErrCfg), "csgm_driver.h CSGM_ERR_CFG");
+
 inline csgm_config to_driver(const csgm::Runtime& rt) {
   csgm_config c{};
-  c.width = static_cast<uint32_t>(rt.width);
-  c.height = static_cast<uint32_t>(rt.height);
-  c.num_disp = static_cast<uint32_t>(rt.num_disp);
-  c.p1 = static_cast<uint32_t>(rt.p1);
-  c.p2 = static_cast<uint32_t>(rt.p2);
-  c.uniqueness = static_cast<uint32_t>(rt.uniqueness);
-  c.lr_tol = static_cast<uint32_t>(rt.lr_tol);
-  c.p2_adaptive = rt.p2_adaptive;
-  c.lr_check = rt.lr_check;
-  c.subpixel = rt.subpixel;
-  c.median = rt.median;
-  c.fill = rt.fill;
+#define CSGM_TO_DRIVER_INT(k) c.k = static_cast<uint32_t>(rt.k);
+#define CSGM_TO_DRIVER_BOOL(k) c.k = rt.k;
+  CSGM_FOR_EACH_RUNTIME_KEY(CSGM_TO_DRIVER_INT, CSGM_TO_DRIVER_BOOL)
+#undef CSGM_TO_DRIVER_INT
+#undef CSGM_TO_DRIVER_BOOL
   return c;
 }
 

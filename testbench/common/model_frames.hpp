@@ -92,16 +92,9 @@ Runtime default_runtime(int w, int h) {
   rt.width = w;
   rt.height = h;
   using D = typename Cfg::Defaults;
-  rt.num_disp = D::num_disp;
-  rt.p1 = D::p1;
-  rt.p2 = D::p2;
-  rt.p2_adaptive = D::p2_adaptive;
-  rt.uniqueness = D::uniqueness;
-  rt.lr_check = D::lr_check;
-  rt.lr_tol = D::lr_tol;
-  rt.subpixel = D::subpixel;
-  rt.median = D::median;
-  rt.fill = D::fill;
+#define CSGM_SET_DEFAULT(k) rt.k = D::k;
+  CSGM_FOR_EACH_RUNTIME_DEFAULT(CSGM_SET_DEFAULT, CSGM_SET_DEFAULT)
+#undef CSGM_SET_DEFAULT
   return rt;
 }
 

@@ -52,7 +52,8 @@ std::string memory_file(const std::string& text) {
 bool in_range(int v, csgm::IntRange r) { return v >= r.lo && v <= r.hi; }
 
 bool is_bool_key(const std::string& k) {
-  return k == "p2_adaptive" || k == "lr_check" || k == "subpixel" || k == "median" || k == "fill";
+  const csgm::RuntimeKey* r = csgm::find_runtime_key(k);
+  return r && r->bool_field;
 }
 
 // The canonical text of a value set_value accepted ("+7" -> "7", "on" -> "true").

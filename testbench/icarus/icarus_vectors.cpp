@@ -29,8 +29,10 @@ int main(int argc, char** argv) {
   rt.p2_adaptive = true;
   std::ofstream cfg(dir / "cfg.hex"), in(dir / "in.hex"), out(dir / "out.hex"), counts(dir / "counts.hex");
   char buf[64];
-  for (int v : {rt.width, rt.height, rt.num_disp, rt.p1, rt.p2, int(rt.p2_adaptive), rt.uniqueness, int(rt.lr_check),
-                rt.lr_tol, int(rt.subpixel), int(rt.median), int(rt.fill)}) {
+  // one word per runtime key, in table order: cfg_mem[0..11] of tb_csgm_top_x.sv
+#define CSGM_CFG_WORD(k) int(rt.k),
+  for (int v : {CSGM_FOR_EACH_RUNTIME_KEY(CSGM_CFG_WORD, CSGM_CFG_WORD)}) {
+#undef CSGM_CFG_WORD
     std::snprintf(buf, sizeof buf, "%x\n", v);
     cfg << buf;
   }

@@ -47,11 +47,9 @@ inline const ConfigInfo& config_info(const std::string& name) {
 }
 
 inline std::string describe(const Runtime& rt) {
-  std::ostringstream os;
-  os << rt.width << "x" << rt.height << " num_disp=" << rt.num_disp << " p1=" << rt.p1 << " p2=" << rt.p2
-     << " p2_adaptive=" << rt.p2_adaptive << " uniqueness=" << rt.uniqueness << " lr_check=" << rt.lr_check
-     << " lr_tol=" << rt.lr_tol << " subpixel=" << rt.subpixel << " median=" << rt.median << " fill=" << rt.fill;
-  return os.str();
+  std::string s;
+  for (const RuntimeKey& k : runtime_key_table()) s += (s.empty() ? "" : " ") + std::string(k.name) + "=" + get_value(rt, k.name);
+  return s;
 }
 
 /// The configuration's defaults for a frame of w x h.

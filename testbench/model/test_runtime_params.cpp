@@ -25,13 +25,9 @@ const IntKey kIntKeys[] = {
     {"uniqueness", &ConfigInfo::r_uniqueness, &Runtime::uniqueness},
     {"lr_tol", &ConfigInfo::r_lr_tol, &Runtime::lr_tol},
 };
-struct BoolKey {
-  const char* name;
-  bool Runtime::*field;
-};
-const BoolKey kBoolKeys[] = {{"p2_adaptive", &Runtime::p2_adaptive}, {"lr_check", &Runtime::lr_check},
-                             {"subpixel", &Runtime::subpixel},       {"median", &Runtime::median},
-                             {"fill", &Runtime::fill}};
+/// The documented switches (docs/parameters.md): the expectation the generated key table is
+/// checked against; the per-switch tests loop over the table itself.
+const char* const kDocumentedBoolKeys[] = {"p2_adaptive", "lr_check", "subpixel", "median", "fill"};
 
 std::string range_text(IntRange r) { return std::to_string(r.lo) + ".." + std::to_string(r.hi); }
 
@@ -56,11 +52,32 @@ Runtime base_for(const ConfigInfo& c, const std::string& key) {
 TEST(RuntimeParams, KeysAreTheDocumentedOnes) {
   std::vector<std::string> expect;
   for (const IntKey& k : kIntKeys) expect.push_back(k.name);
-  for (const BoolKey& k : kBoolKeys) expect.push_back(k.name);
+  for (const char* k : kDocumentedBoolKeys) expect.push_back(k);
   std::vector<std::string> got = runtime_keys();
   std::sort(expect.begin(), expect.end());
   std::sort(got.begin(), got.end());
   EXPECT_EQ(got, expect);
+  // the table's kinds: an integer has a field and a range, a switch a bool field only
+  std::vector<std::string> ints, bools;
+  for (const RuntimeKey& k : runtime_key_table()) {
+    if (k.bool_field) {
+      EXPECT_EQ(k.int_field, nullptr) << k.name;
+      EXPECT_EQ(k.range, nullptr) << k.name;
+      bools.push_back(k.name);
+    } else {
+      EXPECT_NE(k.int_field, nullptr) << k.name;
+      EXPECT_NE(k.range, nullptr) << k.name;
+      ints.push_back(k.name);
+    }
+  }
+  std::vector<std::string> expect_ints, expect_bools(std::begin(kDocumentedBoolKeys), std::end(kDocumentedBoolKeys));
+  for (const IntKey& k : kIntKeys) expect_ints.push_back(k.name);
+  std::sort(ints.begin(), ints.end());
+  std::sort(bools.begin(), bools.end());
+  std::sort(expect_ints.begin(), expect_ints.end());
+  std::sort(expect_bools.begin(), expect_bools.end());
+  EXPECT_EQ(ints, expect_ints);
+  EXPECT_EQ(bools, expect_bools);
 }
 
 TEST(RuntimeParams, DefaultsAreValid) {
@@ -152,7 +169,8 @@ TEST(RuntimeParams, NonNumbersRejected) {
         EXPECT_NE(msg.find(range_text(c.*(k.range))), std::string::npos) << msg;
         EXPECT_EQ(rt.*(k.field), before);
       }
-    for (const BoolKey& k : kBoolKeys) {
+    for (const RuntimeKey& k : runtime_key_table()) {
+      if (!k.bool_field) continue;
       for (const char* v : {"maybe", "2", "", "TRUE ", "-1"}) {
         Runtime rt = base(c);
         const std::string msg = set_value(c, rt, k.name, v);
@@ -162,9 +180,9 @@ TEST(RuntimeParams, NonNumbersRejected) {
       for (auto [v, b] : {std::pair{"true", true}, {"on", true}, {"1", true}, {"yes", true}, {"false", false},
                           {"off", false}, {"0", false}, {"no", false}}) {
         Runtime rt = base(c);
-        rt.*(k.field) = !b;
+        rt.*(k.bool_field) = !b;
         EXPECT_EQ(set_value(c, rt, k.name, v), "") << k.name << "=" << v;
-        EXPECT_EQ(rt.*(k.field), b) << k.name << "=" << v;
+        EXPECT_EQ(rt.*(k.bool_field), b) << k.name << "=" << v;
       }
     }
   }
