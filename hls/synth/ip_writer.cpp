@@ -125,7 +125,7 @@ std::string write_ip_package(const IpInputs& in, std::vector<std::string>& files
   };
   for (const Bus& b : buses)
     for (const auto& pm : b.ports)
-      if (!std::regex_search(top, std::regex(std::string("\\b(input|output)\\s+logic\\b[^\\n;]*\\b") + pm.second + "\\b")))
+      if (!std::regex_search(top, std::regex(std::string("\\b(input|output)\\s+(logic\\b|[A-Za-z_]\\w*::\\w+)[^\\n;]*\\b") + pm.second + "\\b")))
         return std::string("rtl/csgm_axi_top.sv has no port ") + pm.second + " (ip_writer.cpp maps it)";
 
   const std::string ip_name = "csgm_axi_top_" + in.config;

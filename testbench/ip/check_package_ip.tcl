@@ -45,7 +45,7 @@ if {![file exists $script]} {
 set top_sv [slurp [file join $src rtl csgm_axi_top.sv]]
 set ports {}
 foreach line [split $top_sv \n] {
-  if {[regexp {^\s*(input|output)\s+logic\y[^/]*?([A-Za-z_][A-Za-z0-9_]*)\s*,?\s*(//.*)?$} $line -> dir_ name]} {
+  if {[regexp {^\s*(input|output)\s+(?:logic\y|[A-Za-z_][A-Za-z0-9_]*::[A-Za-z_][A-Za-z0-9_]*)[^/]*?([A-Za-z_][A-Za-z0-9_]*)\s*,?\s*(//.*)?$} $line -> dir_ name]} {
     lappend ports $name
   }
 }

@@ -38,9 +38,9 @@ class AxilRunner(rf.Runner):
     """run_formal's Runner plus the engine `pdr`: ABC's property-directed reachability on the same
     AIGER model, an unbounded proof (an inductive invariant) instead of a bounded one."""
 
-    def bmc(self, work):
+    def bmc(self, work, prove=False):
         if not self.args.pdr:
-            return super().bmc(work)
+            return super().bmc(work, prove)
         cmd = [self.abc, "-c", f"read_aiger {work}/model.aig; fold; pdr -T {self.args.timeout}"]
         try:
             r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
