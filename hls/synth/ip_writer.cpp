@@ -1,5 +1,6 @@
 // csgm::synth::write_ip_package: ip/package_ip.tcl, the Vivado IP packaging of csgm_axi_top.
 #include "ip_writer.hpp"
+#include "synth_files.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -12,33 +13,6 @@ namespace fs = std::filesystem;
 namespace csgm::synth {
 
 namespace {
-
-bool slurp(const fs::path& p, std::string& out) {
-  std::ifstream f(p, std::ios::binary);
-  if (!f) return false;
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  out = ss.str();
-  return true;
-}
-
-/// The files of a source list (rtl/*.f, relative to rtl/), in order.
-std::string list_sources(const fs::path& rtl, const char* list, std::vector<std::string>& files) {
-  std::string text;
-  if (!slurp(rtl / list, text)) return "cannot read " + (rtl / list).string();
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    const size_t c = line.find("//");
-    if (c != std::string::npos) line.erase(c);
-    const size_t a = line.find_first_not_of(" \t\r"), b = line.find_last_not_of(" \t\r");
-    if (a == std::string::npos) continue;
-    const fs::path p = rtl / line.substr(a, b - a + 1);
-    if (!fs::exists(p)) return (rtl / list).string() + " lists " + line.substr(a, b - a + 1) + ", which does not exist";
-    files.push_back(fs::weakly_canonical(p).string());
-  }
-  return "";
-}
 
 /// The value of `localparam [int] NAME = N;` in a package text, or -1.
 long long localparam(const std::string& text, const std::string& name) {
@@ -57,14 +31,16 @@ std::string write_ip_package(const IpInputs& in, std::vector<std::string>& files
   const fs::path src(in.source_dir), rtl = src / "rtl", out = fs::path(in.out_dir) / "ip";
   std::vector<std::string> sources = {in.params_pkg};
   for (const char* list : {"csgm_top.f", "csgm_axi_top.f"}) {
-    const std::string e = list_sources(rtl, list, sources);
+    std::vector<fs::path> listed;
+    const std::string e = read_source_list(rtl, list, listed);
     if (!e.empty()) return e;
+    for (const fs::path& p : listed) sources.push_back(p.string());
   }
   std::string pkg, regs_pkg, top;
-  if (!slurp(in.params_pkg, pkg)) return "cannot read " + in.params_pkg;
+  if (!read_file(in.params_pkg, pkg)) return "cannot read " + in.params_pkg;
   const fs::path regs = rtl / "regs" / "generated" / "csgm_regs_pkg.sv";
-  if (!slurp(regs, regs_pkg)) return "cannot read " + regs.string();
-  if (!slurp(rtl / "csgm_axi_top.sv", top)) return "cannot read " + (rtl / "csgm_axi_top.sv").string();
+  if (!read_file(regs, regs_pkg)) return "cannot read " + regs.string();
+  if (!read_file(rtl / "csgm_axi_top.sv", top)) return "cannot read " + (rtl / "csgm_axi_top.sv").string();
 
   // the HDL parameters of csgm_axi_top, with this configuration's values from its packages
   struct Param {

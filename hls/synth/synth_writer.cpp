@@ -12,6 +12,7 @@
 #include "csgm/runtime.hpp"
 #include "csgm_params.hpp"
 #include "ip_writer.hpp"
+#include "synth_files.hpp"
 #include "synth_templates.hpp"
 
 #ifndef CSGM_SYNTH_SOURCE_DIR
@@ -46,14 +47,6 @@ std::string camel(const std::string& name) {
   return s;
 }
 
-bool read_file(const fs::path& p, std::string& out) {
-  std::ifstream f(p, std::ios::binary);
-  if (!f) return false;
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  out = ss.str();
-  return true;
-}
 
 bool write_file(const fs::path& p, const std::string& text, std::string& err) {
   std::error_code ec;
@@ -96,28 +89,8 @@ std::string fill(const std::string& tpl, const std::map<std::string, std::string
 
 /// The files of rtl/csgm_top.f (relative to rtl/), in order.
 bool rtl_sources(const fs::path& src, std::vector<fs::path>& files, std::string& err) {
-  const fs::path f = src / "rtl" / "csgm_top.f";
-  std::string text;
-  if (!read_file(f, text)) {
-    err = "cannot read " + f.string();
-    return false;
-  }
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    const size_t c = line.find("//");
-    if (c != std::string::npos) line.erase(c);
-    const size_t a = line.find_first_not_of(" \t\r"), b = line.find_last_not_of(" \t\r");
-    if (a == std::string::npos) continue;
-    line = line.substr(a, b - a + 1);
-    const fs::path p = fs::path(line).is_absolute() ? fs::path(line) : src / "rtl" / line;
-    if (!fs::exists(p)) {
-      err = f.string() + " lists " + line + ", which does not exist";
-      return false;
-    }
-    files.push_back(fs::weakly_canonical(p));
-  }
-  return true;
+  err = read_source_list(src / "rtl", "csgm_top.f", files);
+  return err.empty();
 }
 
 bool declares_module(const std::vector<fs::path>& files, const std::string& top) {
@@ -159,6 +132,34 @@ bool has_uram(const std::string& part) {
 }
 
 }  // namespace
+
+bool read_file(const fs::path& p, std::string& out) {
+  std::ifstream f(p, std::ios::binary);
+  if (!f) return false;
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  out = ss.str();
+  return true;
+}
+
+std::string read_source_list(const fs::path& rtl_dir, const std::string& list, std::vector<fs::path>& files) {
+  const fs::path f = rtl_dir / list;
+  std::string text;
+  if (!read_file(f, text)) return "cannot read " + f.string();
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t c = line.find("//");
+    if (c != std::string::npos) line.erase(c);
+    const size_t a = line.find_first_not_of(" \t\r"), b = line.find_last_not_of(" \t\r");
+    if (a == std::string::npos) continue;
+    line = line.substr(a, b - a + 1);
+    const fs::path p = fs::path(line).is_absolute() ? fs::path(line) : rtl_dir / line;
+    if (!fs::exists(p)) return f.string() + " lists " + line + ", which does not exist";
+    files.push_back(fs::weakly_canonical(p));
+  }
+  return "";
+}
 
 Result write_inputs(const Options& o) {
   Result r;

@@ -82,13 +82,7 @@ int cmd_compare(const CompareOptions& o) {
     const ResolvedConfig rc = resolve_config(o.p.config, o.p.sets);
     const RefineSetup rs = resolve_refine(o.p.refine, o.p.refine_sets);
     auto engine = open_engine(o.p.engine, *rc.cfg);
-    PairSpec single;
-    single.name = single.left = o.left;
-    single.right = o.right;
-    single.gt = o.gt;
-    single.gt_scale = o.gt_scale;
-    single.masks = name_masks(o.masks);
-    single.scale = o.p.scale;
+    const PairSpec single = pair_of_options(o);
     const std::vector<PlannedPair> plan = plan_pairs(rc, o.data, single);
     const std::unique_ptr<StagedDir> dir = open_outputs(o.out, o.json, plan);
     cv::setNumThreads(1);

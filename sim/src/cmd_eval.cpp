@@ -111,13 +111,7 @@ int cmd_eval(const EvalOptions& o) {
     }
     const ResolvedConfig rc = resolve_config(o.p.config, o.p.sets);
     auto engine = open_engine(o.p.engine, *rc.cfg);
-    PairSpec single;
-    single.name = single.left = o.left;
-    single.right = o.right;
-    single.gt = o.gt;
-    single.gt_scale = o.gt_scale;
-    single.masks = name_masks(o.masks);
-    single.scale = o.p.scale;
+    const PairSpec single = pair_of_options(o);
     const std::vector<PlannedPair> plan = plan_pairs(rc, o.data, single);
     if (o.dry_run) {
       std::cout << "configuration '" << rc.cfg->name << "', " << plan.size() << " pairs below " << o.data << ":\n";

@@ -43,6 +43,19 @@ void add_gt_options(CLI::App* s, std::string& gt, double& gt_scale, std::vector<
 void add_sgbm_options(CLI::App* s, SgbmOptions& cv);
 
 // ---- the shared steps of eval and compare (cmd_options.cpp)
+/// The pair of the pair mode (--left, --right, --gt, --gt-scale, --mask, --scale) of run, eval
+/// and compare, named after its left image.
+template <class O>
+PairSpec pair_of_options(const O& o) {
+  PairSpec s;
+  s.name = s.left = o.left;
+  s.right = o.right;
+  s.gt = o.gt;
+  s.gt_scale = o.gt_scale;
+  s.masks = name_masks(o.masks);
+  s.scale = o.p.scale;
+  return s;
+}
 /// The pairs to run: every pair below `data` (dataset mode) or the pair of `single` (pair mode).
 std::vector<PlannedPair> plan_pairs(const ResolvedConfig& rc, const std::string& data, const PairSpec& single);
 /// The staged output folder (nullptr without --out; inputs protected) and the --json file checked,

@@ -39,14 +39,7 @@ int cmd_run(const RunOptions& o) {
     auto engine = open_engine(o.p.engine, *rc.cfg);
     if (!(o.error_threshold > 0)) throw InputError("--error-threshold must be positive");
     const RefineSetup rs = resolve_refine(o.p.refine, o.p.refine_sets);
-    PairSpec spec;
-    spec.name = o.left;
-    spec.left = o.left;
-    spec.right = o.right;
-    spec.gt = o.gt;
-    spec.gt_scale = o.gt_scale;
-    spec.masks = name_masks(o.masks);
-    spec.scale = o.p.scale;
+    const PairSpec spec = pair_of_options(o);
     if (o.gt.empty() && (!o.masks.empty() || o.gt_scale > 0)) throw InputError("--mask and --gt-scale need --gt");
     PlannedPair p = plan_single(rc, spec);
     const Runtime& rt = p.rt;
