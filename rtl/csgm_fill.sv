@@ -32,13 +32,7 @@ module csgm_fill #(
   output logic [csgm_pkg::FlagsW-1:0] out_flags_o   // raster
 );
   localparam logic [csgm_pkg::DispWordW-1:0] Invalid = csgm_pkg::DispWordInvalid;
-  localparam int SW = (16 * csgm_params_pkg::MaxDisp >= 65536) ? 16 : $clog2(16 * csgm_params_pkg::MaxDisp);
-  function automatic logic [SW-1:0] narrow(input logic [csgm_pkg::DispWordW-1:0] w);
-    narrow = (w == Invalid) ? {SW{1'b1}} : w[SW-1:0];
-  endfunction
-  function automatic logic [csgm_pkg::DispWordW-1:0] widen(input logic [SW-1:0] s);
-    widen = (s == {SW{1'b1}}) ? Invalid : 16'(s);
-  endfunction
+  localparam int SW = csgm_params_pkg::StoredWordW;  // clog2(16 MaxDisp), generated
 
   // ---- A: rows right to left ------------------------------------------------------------------
   logic                        a_valid, a_ready;
@@ -50,7 +44,7 @@ module csgm_fill #(
   csgm_stripe_rev #(.Width(SW + 8), .MaxWidth(MaxWidth), .StripeRows(1), .XW(XW), .YW(YW),
                     .WriteRaster(1'b1), .MemStyle(csgm_params_pkg::MemPostLines)) u_rev_a (
     .clk_i, .rst_ni, .width_i, .height_i,
-    .in_valid_i, .in_ready_o, .in_data_i({in_conf_i, narrow(in_word_i)}),
+    .in_valid_i, .in_ready_o, .in_data_i({in_conf_i, csgm_params_pkg::stored_word(in_word_i)}),
     .out_valid_o(a_valid), .out_ready_i(a_ready), .out_data_o(a_data),
     .out_x_o(a_x), .out_y_o(a_y), .out_flags_o(a_flags), .out_pass_row0_o(a_row0),
     .rd_fire_o(a_rd), .rd_x_o(a_rdx)
@@ -59,7 +53,7 @@ module csgm_fill #(
   // nearest valid word at or right of x (the row start of A's order is x = w-1)
   logic [csgm_pkg::DispWordW-1:0] right_q, right_n;
   logic [csgm_pkg::DispWordW-1:0] a_word;
-  assign a_word  = widen(a_data[SW-1:0]);
+  assign a_word  = csgm_params_pkg::unstored_word(a_data[SW-1:0]);
   assign right_n = (a_word != Invalid) ? a_word : (a_flags[csgm_pkg::FlagSol] ? Invalid : right_q);
   always_ff @(posedge clk_i) begin
     if (a_valid && a_ready) right_q <= right_n;
@@ -75,7 +69,7 @@ module csgm_fill #(
   csgm_stripe_rev #(.Width(SW + 9), .MaxWidth(MaxWidth), .StripeRows(1), .XW(XW), .YW(YW),
                     .WriteRaster(1'b0), .MemStyle(csgm_params_pkg::MemPostLines)) u_rev_b (
     .clk_i, .rst_ni, .width_i, .height_i,
-    .in_valid_i(a_valid), .in_ready_o(a_ready), .in_data_i({a_data[SW +: 8], a_word == Invalid, narrow(right_n)}),
+    .in_valid_i(a_valid), .in_ready_o(a_ready), .in_data_i({a_data[SW +: 8], a_word == Invalid, csgm_params_pkg::stored_word(right_n)}),
     .out_valid_o(b_valid), .out_ready_i(out_ready_i), .out_data_o(b_data),
     .out_x_o(b_x), .out_y_o(b_y), .out_flags_o(b_flags), .out_pass_row0_o(b_row0),
     .rd_fire_o(b_rd), .rd_x_o(b_rdx)
@@ -83,7 +77,7 @@ module csgm_fill #(
 
   // nearest valid word left of x, and the fill
   logic [csgm_pkg::DispWordW-1:0] left_q, left_c, v, r;
-  assign r      = widen(b_data[SW-1:0]);   // nearest valid at or right of x: strictly right when v is invalid
+  assign r      = csgm_params_pkg::unstored_word(b_data[SW-1:0]);   // nearest valid at or right of x: strictly right when v is invalid
   assign v      = b_data[SW] ? Invalid : r;
   assign left_c = b_flags[csgm_pkg::FlagSol] ? Invalid : left_q;
   always_ff @(posedge clk_i) begin

@@ -36,7 +36,7 @@ module csgm_median #(
   output logic [PayW-1:0]             out_pay_o,
   output logic [csgm_pkg::FlagsW-1:0] out_flags_o
 );
-  localparam int SW   = (16 * csgm_params_pkg::MaxDisp >= 65536) ? 16 : $clog2(16 * csgm_params_pkg::MaxDisp);
+  localparam int SW   = csgm_params_pkg::StoredWordW;  // clog2(16 MaxDisp), generated
   localparam int PixW = SW + PayW;       // a stored pixel: {payload, word}
   localparam int LineW = PixW + SW;      // the line buffer: {row yi-1 pixel, row yi-2 word}
   localparam int ColW = PixW + LineW;    // a window column: {row yi pixel, row yi-1 pixel, row yi-2 word}
@@ -44,12 +44,6 @@ module csgm_median #(
   localparam int OffP1 = 2 * SW;         // row yi-1 payload
   localparam int OffW0 = 2 * SW + PayW;  // row yi word
   localparam logic [csgm_pkg::DispWordW-1:0] Invalid = csgm_pkg::DispWordInvalid;
-  function automatic logic [SW-1:0] narrow(input logic [csgm_pkg::DispWordW-1:0] w);
-    narrow = (w == Invalid) ? {SW{1'b1}} : w[SW-1:0];
-  endfunction
-  function automatic logic [csgm_pkg::DispWordW-1:0] widen(input logic [SW-1:0] v);
-    widen = (v == {SW{1'b1}}) ? Invalid : 16'(v);
-  endfunction
   localparam int RamAW = (MaxWidth > 1) ? $clog2(MaxWidth) : 1;
 
   logic          flush_q, flush_d;
@@ -133,7 +127,7 @@ module csgm_median #(
       yo1_q   <= yo;
       has1_q  <= has_out;
       tail1_q <= tail;
-      pix1_q  <= {in_pay_i, narrow(in_word_i)};   // don't-care in flush beats (replaced by the border rule)
+      pix1_q  <= {in_pay_i, csgm_params_pkg::stored_word(in_word_i)};   // don't-care in flush beats (replaced by the border rule)
     end
   end
 
@@ -185,9 +179,15 @@ module csgm_median #(
   logic [9*16-1:0] p;   // p[16*i +: 16]: window entry i, raster order
   always_comb begin
     for (int r = 0; r < 3; r++) begin
-      p[16*(3*r+0) +: 16] = row_word(widen(cl[0 +: SW]), widen(cl[OffW1 +: SW]), widen(cl[OffW0 +: SW]), top2_q, bot2_q, r);
-      p[16*(3*r+1) +: 16] = row_word(widen(cc[0 +: SW]), widen(cc[OffW1 +: SW]), widen(cc[OffW0 +: SW]), top2_q, bot2_q, r);
-      p[16*(3*r+2) +: 16] = row_word(widen(cr[0 +: SW]), widen(cr[OffW1 +: SW]), widen(cr[OffW0 +: SW]), top2_q, bot2_q, r);
+      p[16*(3*r+0) +: 16] = row_word(csgm_params_pkg::unstored_word(cl[0 +: SW]),
+                                     csgm_params_pkg::unstored_word(cl[OffW1 +: SW]),
+                                     csgm_params_pkg::unstored_word(cl[OffW0 +: SW]), top2_q, bot2_q, r);
+      p[16*(3*r+1) +: 16] = row_word(csgm_params_pkg::unstored_word(cc[0 +: SW]),
+                                     csgm_params_pkg::unstored_word(cc[OffW1 +: SW]),
+                                     csgm_params_pkg::unstored_word(cc[OffW0 +: SW]), top2_q, bot2_q, r);
+      p[16*(3*r+2) +: 16] = row_word(csgm_params_pkg::unstored_word(cr[0 +: SW]),
+                                     csgm_params_pkg::unstored_word(cr[OffW1 +: SW]),
+                                     csgm_params_pkg::unstored_word(cr[OffW0 +: SW]), top2_q, bot2_q, r);
     end
   end
 

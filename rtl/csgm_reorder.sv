@@ -28,11 +28,11 @@ module csgm_reorder #(
   logic [XW-1:0] out_x, rd_x;
   logic [YW-1:0] out_y;
   logic          row0, rd_fire;
-  localparam int SW = (16 * csgm_params_pkg::MaxDisp >= 65536) ? 16 : $clog2(16 * csgm_params_pkg::MaxDisp);
+  localparam int SW = csgm_params_pkg::StoredWordW;  // clog2(16 MaxDisp), generated
   localparam logic [csgm_pkg::DispWordW-1:0] Invalid = csgm_pkg::DispWordInvalid;
   logic [SW-1:0] in_sw, out_sw;
-  assign in_sw      = (in_word_i == Invalid) ? {SW{1'b1}} : in_word_i[SW-1:0];
-  assign out_word_o = (out_sw == {SW{1'b1}}) ? Invalid : 16'(out_sw);
+  assign in_sw      = csgm_params_pkg::stored_word(in_word_i);
+  assign out_word_o = csgm_params_pkg::unstored_word(out_sw);
   csgm_stripe_rev #(.Width(SW + 8), .MaxWidth(MaxWidth), .StripeRows(StripeRows), .XW(XW), .YW(YW),
                     .WriteRaster(1'b0), .MemStyle(csgm_params_pkg::MemReorder)) u_rev (
     .clk_i, .rst_ni, .width_i, .height_i,

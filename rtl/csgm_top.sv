@@ -377,12 +377,12 @@ module csgm_top #(
 
   // the median's payload: the confidence and the unfilled word, stored in UW = clog2(16 MaxDisp) bits
   // (the index word 0 .. 16 (MaxDisp-1), the invalid marker as all ones: lossless, as in csgm_median)
-  localparam int UW = (16 * csgm_params_pkg::MaxDisp >= 65536) ? 16 : $clog2(16 * csgm_params_pkg::MaxDisp);
+  localparam int UW = csgm_params_pkg::StoredWordW;
   logic [UW+7:0]     md_pay;
   logic [UW-1:0]     fi_unf_n;
   logic [15:0]       md_unf;
-  assign fi_unf_n = (fi_unf == csgm_pkg::DispWordInvalid) ? {UW{1'b1}} : fi_unf[UW-1:0];
-  assign md_unf   = (md_pay[UW-1:0] == {UW{1'b1}}) ? csgm_pkg::DispWordInvalid : 16'(md_pay[UW-1:0]);
+  assign fi_unf_n = csgm_params_pkg::stored_word(fi_unf);
+  assign md_unf   = csgm_params_pkg::unstored_word(md_pay[UW-1:0]);
   csgm_pkg::disp_word_t md_word, out_unf;
   logic [FlagsW-1:0] md_f;
   logic              md_v, md_r;

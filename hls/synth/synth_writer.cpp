@@ -111,11 +111,12 @@ std::string memory_table(const ConfigInfo& c) {
                 "  path line buffers       %12lld bits  %10.1f kbit\n"
                 "  stripe buffer           %12lld bits  %10.1f kbit\n"
                 "  reorder buffer          %12lld bits  %10.1f kbit\n"
-                "  LR check, fill, median  %12lld bits  %10.1f kbit\n"
+                "  fill, median            %12lld bits  %10.1f kbit\n"
+                "  P2 table                %12lld bits  %10.1f kbit\n"
                 "  total                   %12lld bits  %10.1f kbit\n"
                 "  (whole-frame SGM would store %lld bits, %.1f kbit, instead of the stripe buffer)",
                 m.census_lines, kbit(m.census_lines), m.path_lines, kbit(m.path_lines), m.stripe_buffer,
-                kbit(m.stripe_buffer), m.reorder, kbit(m.reorder), m.post, kbit(m.post), m.total(), kbit(m.total()),
+                kbit(m.stripe_buffer), m.reorder, kbit(m.reorder), m.post, kbit(m.post), m.p2_table, kbit(m.p2_table), m.total(), kbit(m.total()),
                 m.whole_frame_cost_volume, kbit(m.whole_frame_cost_volume));
   return buf;
 }

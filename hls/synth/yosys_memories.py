@@ -20,12 +20,12 @@ import sys
 # README.txt line label -> buffer key; memory instance path -> buffer key
 FORMULA_LABELS = [("census line buffers", "census"), ("path line buffers", "paths"),
                   ("stripe buffer", "stripe"), ("reorder buffer", "reorder"),
-                  ("LR check, fill, median", "post"), ("total", "total")]
+                  ("fill, median", "post"), ("P2 table", "p2 table"), ("total", "total")]
 BUFFER_OF = [(r"u_census\.", "census"), (r"u_aggregate\.(g_\w+\.)?u_(fwd|bwd)_line\.", "paths"),
              (r"u_aggregate\.u_stripe\.", "stripe"), (r"u_reorder\.", "reorder"),
              (r"u_(fill|median|lr_check)\.", "post"), (r"u_p2\.", "p2 table")]
 BUFFER_NAME = {"census": "census line buffers", "paths": "path line buffers", "stripe": "stripe buffer",
-               "reorder": "reorder buffer", "post": "LR check, fill, median", "p2 table": "P2 table (not in the formula)",
+               "reorder": "reorder buffer", "post": "fill, median (LR check)", "p2 table": "P2 table",
                "other": "other"}
 
 

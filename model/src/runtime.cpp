@@ -136,10 +136,16 @@ MemoryBits memory_bits(const ConfigInfo& c, int w, int nd, int h) {
   // (fwd_bits > 0: q bits per lane and min_d F once per pixel, docs/fixed_point.md s6)
   const long long fwd = D * c.fwd_store_bits + (c.fwd_bits > 0 ? c.fwd_cost_bits : 0);
   m.stripe_buffer = static_cast<long long>(c.stripe_buf_rows) * W * (fwd + 8 + cost_src);
-  // reorder: one stripe of 16-bit words
-  m.reorder = static_cast<long long>(c.stripe_rows) * W * 16;
-  // lr check (one row of left words and right disparities), median (2 rows), fill (2 rows)
-  m.post = W * (16 + 8) + 2 * W * 16 + 2 * W * 16;
+  // reorder: one stripe of index words in StoredWordW bits with the 8-bit confidence (docs/rtl.md,
+  // "Stored word width of reorder, fill and median")
+  const long long sw = c.stored_word_bits;
+  m.reorder = static_cast<long long>(c.stripe_rows) * W * (sw + 8);
+  // fill: row A {confidence, word}, row B {confidence, "x invalid", nearest valid word at or right};
+  // median: row yi-2 word, row yi-1 word and payload {confidence, unfilled word}.  The LR check keeps
+  // a window of MaxDisp entries in registers, no row.
+  m.post = W * (sw + 8) + W * (sw + 9) + W * (sw + (sw + 8) + sw);
+  // adaptive P2: one path-cost word per grey difference 0..255
+  m.p2_table = 256LL * c.path_cost_bits;
   m.whole_frame_cost_volume = H * W * D * (c.cost_bits + c.fwd_cost_bits);
   return m;
 }

@@ -108,6 +108,7 @@ KEYS = [
     ("disp_frac_bits",     "DispFracBits",     "DispFracBits",     "DispFracBits",     None,                 "int"),
     ("disp_invalid",       "DispInvalid",      "DispInvalid",      "DispInvalid",      None,                 "word"),
     ("min_disp_limit",     "MinDispLimit",     "MinDispLimit",     "MinDispLimit",     "min_disp_limit",     "int"),
+    ("stored_word_bits",   "StoredWordW",      "StoredWordW",      "StoredWordW",      "stored_word_bits",   "int"),
     # memory style of each buffer ([memory] and [config.NAME.memory]; MEMORY_BUFFERS below)
     ("mem_census_lines",   "MemCensusLines",   "MemCensusLines",   "MemCensusLines",   None,                 "enum"),
     ("mem_path_lines",     "MemPathLines",     "MemPathLines",     "MemPathLines",     None,                 "enum"),
@@ -337,6 +338,9 @@ def derive(c, pkg):
     d["disp_invalid"] = pkg["DispWordInvalid"]
     if (c["max_disp"] << d["disp_frac_bits"]) >= d["disp_invalid"]:
         fail(f"[config.{n}] max_disp = {c['max_disp']} does not fit the {d['disp_bits']}-bit disparity word")
+    # the index word as reorder, fill and median store it (docs/rtl.md, "Stored word width"): valid words
+    # are 0 .. 16 (MaxDisp - 1), so clog2(16 MaxDisp) bits hold them with all ones left for the marker
+    d["stored_word_bits"] = min(d["disp_bits"], clog2(c["max_disp"] << d["disp_frac_bits"]))
     # runtime ranges
     r = {
         "width": (c["census_w"], c["max_width"]),
@@ -661,6 +665,15 @@ def gen_sv(d):
     L.append("  // census offsets, entry i at [4*i +: 4], stored as dx + CensusRx and dy + CensusRy")
     L.append(f"  localparam logic [4*CensusBits-1:0] CensusDxPacked = {sv_packed(d['census_dx'], 4, d['census_rx'])};")
     L.append(f"  localparam logic [4*CensusBits-1:0] CensusDyPacked = {sv_packed(d['census_dy'], 4, d['census_ry'])};")
+    L.append("  // the index word in StoredWordW bits (reorder, fill, median; docs/rtl.md): the marker as all ones")
+    L.append("  function automatic logic [StoredWordW-1:0] stored_word(input logic [DispW-1:0] w);")
+    L.append("    stored_word = (w == DispInvalid) ? {StoredWordW{1'b1}} : w[StoredWordW-1:0];")
+    L.append("  endfunction")
+    L.append("  function automatic logic [DispW-1:0] unstored_word(input logic [StoredWordW-1:0] s);")
+    L.append("    unstored_word = '0;")
+    L.append("    unstored_word[StoredWordW-1:0] = s;")
+    L.append("    if (s == {StoredWordW{1'b1}}) unstored_word = DispInvalid;")
+    L.append("  endfunction")
     L.append("  // runtime defaults and ranges")
     for k, (lo, hi) in d["ranges"].items():
         L.append(f"  localparam int Min_{k} = {lo};")

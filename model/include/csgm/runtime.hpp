@@ -127,9 +127,10 @@ struct MemoryBits {
   long long census_lines = 0;    // census line buffers, left + right grey
   long long path_lines = 0;      // path line buffers of the vertical/diagonal paths, both passes
   long long stripe_buffer = 0;   // forward sums, grey, census words (SAD: C) per pixel, StripeBufRows rows
-  long long reorder = 0;         // disparity reorder buffer (one stripe)
-  long long post = 0;            // LR check, median and fill line buffers
-  long long total() const { return census_lines + path_lines + stripe_buffer + reorder + post; }
+  long long reorder = 0;         // disparity reorder buffer (one stripe: index word and confidence)
+  long long post = 0;            // fill and median line buffers
+  long long p2_table = 0;        // adaptive P2 per grey difference
+  long long total() const { return census_lines + path_lines + stripe_buffer + reorder + post + p2_table; }
   long long whole_frame_cost_volume = 0;  // what full-frame SGM of the same size stores instead
 };
 MemoryBits memory_bits(const ConfigInfo& cfg, int w = 0, int nd = 0, int h = 0);
