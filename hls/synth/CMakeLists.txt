@@ -62,6 +62,11 @@ else()
   # (label full: the kv260Fit test below runs the same synthesis with the fit report in the default set)
   set_tests_properties(SynthYosys.small.${CSGM_SYNTH_TEST_TOP} PROPERTIES LABELS "hls;full" TIMEOUT 900
                        FIXTURES_REQUIRED synth_inputs_small)
+  # every buffer's memory as Yosys infers it equals csgm::memory_bits (DIR/README.txt), bit for bit
+  add_test(NAME SynthYosys.small.MemoryFormula
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/yosys_memories.py ${_dir} --require-equal)
+  set_tests_properties(SynthYosys.small.MemoryFormula PROPERTIES LABELS hls TIMEOUT 600
+                       FIXTURES_REQUIRED synth_inputs_small)
   # the fit flow for the KV260: the stripe buffer of small (768 words of 232 bits) in UltraRAM
   # (4 URAM288 of 4096 x 72), the fit report written
   set(_dir ${CMAKE_CURRENT_BINARY_DIR}/inputs_small_kv260)

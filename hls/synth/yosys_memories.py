@@ -2,9 +2,11 @@
 """The memories Yosys infers in the RTL of one `csgm synth` folder, against the buffer sizes the
 parameters give (csgm::memory_bits, the figures of DIR/README.txt).
 
-Usage: yosys_memories.py DIR [--no-run] [--top MODULE]
+Usage: yosys_memories.py DIR [--no-run] [--top MODULE] [--require-equal]
   DIR       a folder written by `csgm synth --config NAME --out DIR`
   --no-run  only parse DIR/reports/yosys_memories.il of an earlier run
+  --require-equal  exit 1 (naming the buffer and both figures) unless every buffer and the total
+            are the formula's bits exactly
 
 Writes DIR/yosys/memories.ys and runs (nice -n 19, timed into DIR/reports/yosys_memories.time):
   read_verilog -sv <the sources of yosys/synth_xcup.ys>; hierarchy -check -top csgm_top;
@@ -137,6 +139,7 @@ def main(argv):
     print()
     print(f"{'buffer':32s} {'Yosys bits':>11s} {'formula bits':>13s} {'Yosys/formula':>14s}")
     tot = 0
+    unequal = []
     for key in ["census", "paths", "stripe", "reorder", "post", "p2 table", "other"]:
         b = sum(r["bits"] for r in rows if r["buffer"] == key)
         if not b and key not in formula:
@@ -145,8 +148,16 @@ def main(argv):
         f = formula.get(key)
         ratio = f"{b / f:.3f}" if f else "-"
         print(f"{BUFFER_NAME[key]:32s} {b:11d} {f if f is not None else '-':>13} {ratio:>14s}")
+        if b != (f or 0):
+            unequal.append(f"{BUFFER_NAME[key]}: Yosys {b} bits, formula {f if f is not None else 'none'}")
     f = formula.get("total")
     print(f"{'total':32s} {tot:11d} {f if f is not None else '-':>13} {(f'{tot / f:.3f}' if f else '-'):>14s}")
+    if tot != (f or 0):
+        unequal.append(f"total: Yosys {tot} bits, formula {f if f is not None else 'none'}")
+    if "--require-equal" in argv and unequal:
+        print("yosys_memories: the inferred memories differ from the formula (csgm::memory_bits): "
+              + "; ".join(unequal), file=sys.stderr)
+        return 1
     return 0
 
 
