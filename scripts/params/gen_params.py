@@ -53,6 +53,8 @@ OPTIONAL_KEYS = {
     # stored forward sums (docs/fixed_point.md s6): 0 = F as it is; q = min((F - min_d F) >> r, 2^q - 1)
     "fwd_bits": (int, "0 (lossless) or 2..fwd_cost_bits", lambda v: v == 0 or 2 <= v <= 16, 0),
     "fwd_shift": (int, "0..fwd_cost_bits - fwd_bits (only with fwd_bits > 0)", lambda v: 0 <= v <= 8, 0),
+    # lane folding (docs/rtl.md "Lane folding"): disparities computed per cycle; 0 = max_disp (unfolded)
+    "lanes": (int, "0 (= max_disp) or a divisor of max_disp", lambda v: 0 <= v <= 256, 0),
 }
 
 # ---- the key table -------------------------------------------------------------------------
@@ -92,6 +94,8 @@ KEYS = [
     ("stripe_buf_rows",    "StripeBufRows",    "StripeBufRows",    "StripeBufRows",    "stripe_buf_rows",    "int"),
     ("path_cost_bits",     "PathCostW",        "PathCostW",        "PathCostW",        "path_cost_bits",     "int"),
     ("rows_interleave",    "RowsInterleave",   "RowsInterleave",   "RowsInterleave",   "rows_interleave",    "int"),
+    ("lanes",              "Lanes",            "Lanes",            "Lanes",            "lanes",              "int"),
+    ("lane_groups",        "LaneGroups",       "LaneGroups",       "LaneGroups",       "lane_groups",        "int"),
     ("rows_skew",          "RowsSkew",         "RowsSkew",         "RowsSkew",         None,                 "int"),
     ("path_stages",        "PathStages",       "PathStages",       "PathStages",       None,                 "int"),
     ("p2_max",             "P2Max",            "P2Max",            "P2Max",            "p2_max",             "int"),
@@ -287,6 +291,15 @@ def derive(c, pkg):
     if d["stripe_rows"] % c["rows_interleave"]:
         fail(f"[config.{n}] rows_interleave = {c['rows_interleave']} does not divide the stripe height "
              f"{d['stripe_rows']} (allowed: a power of two dividing it)")
+    # lane folding: `lanes` disparities per cycle, lane_groups = max_disp / lanes cycles per pixel
+    d["lanes"] = c["lanes"] or c["max_disp"]
+    if c["max_disp"] % d["lanes"]:
+        fail(f"[config.{n}] lanes = {c['lanes']} does not divide max_disp = {c['max_disp']} "
+             f"(allowed: 0 (= max_disp) or a divisor of max_disp)")
+    d["lane_groups"] = c["max_disp"] // d["lanes"]
+    if d["lane_groups"] > 1 and c["rows_interleave"] != 1:
+        fail(f"[config.{n}] lanes = {c['lanes']} < max_disp needs rows_interleave = 1 "
+             f"(the RTL folds the raster schedule; docs/rtl.md \"Lane folding\")")
     # the K-row wavefront's skew in columns per row (docs/rtl.md, "K-row wavefront"); 0 for K = 1
     d["rows_skew"] = 2 if c["rows_interleave"] > 1 else 0
     # register stages of the forward path units: the wavefront gives the LR loop K cycles

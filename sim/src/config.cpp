@@ -163,6 +163,7 @@ std::string structural_value(const ConfigInfo& c, const std::string& k) {
   if (k == "rows_interleave") return std::to_string(c.rows_interleave);
   if (k == "fwd_bits") return std::to_string(c.fwd_bits);
   if (k == "fwd_shift") return std::to_string(c.fwd_shift);
+  if (k == "lanes") return std::to_string(c.lanes);
   return "";
 }
 
