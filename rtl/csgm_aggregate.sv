@@ -37,6 +37,7 @@ module csgm_aggregate #(
   parameter int RowsInterleave = csgm_params_pkg::RowsInterleave,
   parameter int RowsSkew      = csgm_params_pkg::RowsSkew,
   parameter int PathStages    = csgm_params_pkg::PathStages,   // forward path units (K > 1)
+  parameter int Lanes         = csgm_params_pkg::Lanes,        // lane folding (K = 1 only)
   parameter int XW            = csgm_params_pkg::XW,
   parameter int YW            = csgm_params_pkg::YW,
   parameter int DispCountW    = csgm_params_pkg::DispCountW
@@ -53,14 +54,14 @@ module csgm_aggregate #(
   output logic                        busy_o,        // table being built: no pixel taken
   input  logic                        in_valid_i,
   output logic                        in_ready_o,
-  input  logic [MaxDisp*CostW-1:0]    in_cost_i,
+  input  logic [Lanes*CostW-1:0]      in_cost_i,     // a beat: the lanes of one group
   input  logic [CensusBits-1:0]       in_cl_i,
   input  logic [CensusBits-1:0]       in_cr_i,
   input  logic [7:0]                  in_grey_i,
   input  logic [csgm_pkg::FlagsW-1:0] in_flags_i,
   output logic                        out_valid_o,
   input  logic                        out_ready_i,
-  output logic [MaxDisp*AggCostW-1:0] out_s_o,
+  output logic [Lanes*AggCostW-1:0]   out_s_o,       // a beat: the lanes of one group
   output logic [XW-1:0]               out_x_o,
   output logic [YW-1:0]               out_y_o,
   output logic [csgm_pkg::FlagsW-1:0] out_flags_o    // backward order: sol = x == w-1
@@ -81,6 +82,11 @@ module csgm_aggregate #(
   localparam int FBW = MaxDisp * FSW + (FQ ? FwdCostW : 0);  // F, or {m, Q}
   localparam int SBW = 8 + 2 * CB + FBW;             // stripe-buffer word {grey, cL, cR(j-L), F}
   localparam int LAW = (MaxWidth > 1) ? $clog2(MaxWidth) : 1;
+  // lane folding: F = MaxDisp / Lanes beats per pixel, beat g the lanes g L .. g L + L - 1
+  localparam int L   = Lanes;
+  localparam int F   = MaxDisp / Lanes;
+  localparam int GW  = (F > 1) ? $clog2(F) : 1;
+  localparam int PVL = L * PathCostW;         // one lane group of a path vector
 
 `ifndef SYNTHESIS
 `ifndef __ICARUS__
@@ -92,6 +98,9 @@ module csgm_aggregate #(
   end
   if (FwdCostW < PathCostW + (P8 ? 2 : 1) || AggCostW < PathCostW + (P8 ? 3 : 2)) begin : g_width_check
     $error("csgm_aggregate: FwdCostW / AggCostW too narrow");
+  end
+  if (Lanes < 1 || MaxDisp % Lanes != 0 || (Lanes != MaxDisp && RowsInterleave != 1)) begin : g_lanes_check
+    $error("csgm_aggregate: Lanes must divide MaxDisp; folding needs RowsInterleave = 1");
   end
   if (FwdBits < 0 || FwdShift < 0 || (FQ && FwdBits + FwdShift > FwdCostW) || (!FQ && FwdShift != 0))
   begin : g_fwd_bits_check
@@ -134,12 +143,25 @@ module csgm_aggregate #(
   assign rs_fire = rs_valid && ce_r;
 
   if (RowsInterleave == 1) begin : g_raster
-    logic ce_f, in_fire, f0;
+    // one beat (lane group) per cycle: F0 holds beat g0_q of a pixel; the pixel's per-pixel state
+    // (the window, LR, the line buffer) advances with its last beat (pf0)
+    logic ce_f, in_fire, f0, pf0, in_first;
     logic v0_q;
+    logic [GW-1:0] gi_q, g0_q;   // beat index at the input and in F0
     assign ce_f       = ce_r;
     assign in_ready_o = ce_f && !tbl_busy;
     assign in_fire    = in_valid_i && in_ready_o;
+    assign in_first   = gi_q == '0;
     assign f0         = v0_q && ce_f;
+    assign pf0        = f0 && 32'(g0_q) == F - 1;
+    if (F > 1) begin : g_beats
+      always_ff @(posedge clk_i) begin
+        if (!rst_ni) gi_q <= '0;
+        else if (in_fire) gi_q <= (32'(gi_q) == F - 1) ? '0 : gi_q + GW'(1);
+      end
+    end else begin : g_one_beat
+      assign gi_q = '0;
+    end
 
     // position of the incoming pixel from its flags
     logic          row0_q, cur_row0;
@@ -151,19 +173,20 @@ module csgm_aggregate #(
       if (!rst_ni) begin
         row0_q <= 1'b1;
         x_q    <= '0;
-      end else if (in_fire) begin
+      end else if (in_fire && in_first) begin
         row0_q <= cur_row0;
         x_q    <= cur_x;
       end
     end
 
-    // F0: the pixel and the previous-row word at x+1
-    logic [MaxDisp*CostW-1:0] c0_q;
+    // F0: the beat and the previous-row word at x+1
+    logic [L*CostW-1:0]       c0_q;
     logic [CB-1:0]            cl0_q, cr0_q;
-    logic [7:0]               g0_q;
+    logic [7:0]               g0_q8;
     logic                     sol0_q, eol0_q, row00_q;
     logic [XW-1:0]            x0_q;
     logic [LBW-1:0]           fwd_rd, fwd_wr;
+    logic [DispCountW-1:0]    base0;   // d of the beat's lane 0
     always_ff @(posedge clk_i) begin
       if (!rst_ni) v0_q <= 1'b0;
       else if (ce_f) v0_q <= in_fire;
@@ -173,19 +196,23 @@ module csgm_aggregate #(
         c0_q    <= in_cost_i;
         cl0_q   <= in_cl_i;
         cr0_q   <= in_cr_i;
-        g0_q    <= in_grey_i;
+        g0_q8   <= in_grey_i;
         sol0_q  <= in_flags_i[csgm_pkg::FlagSol];
         eol0_q  <= in_flags_i[csgm_pkg::FlagEol];
+        g0_q    <= gi_q;
+      end
+      if (in_fire && in_first) begin
         row00_q <= cur_row0;
         x0_q    <= cur_x;
       end
     end
+    assign base0 = DispCountW'(32'(g0_q) * L);
     csgm_ram_sdp #(.Depth(MaxWidth), .Width(LBW), .MemStyle(csgm_params_pkg::MemPathLines)) u_fwd_line (
       .clk_i,
-      .we_i   (f0),
+      .we_i   (pf0),
       .waddr_i(LAW'(x0_q)),
       .wdata_i(fwd_wr),
-      .re_i   (in_fire),
+      .re_i   (in_fire && in_first),
       .raddr_i(LAW'(fwd_raddr)),
       .rdata_o(fwd_rd)
     );
@@ -198,51 +225,72 @@ module csgm_aggregate #(
 
     logic [PE-1:0] lr_q;   // L_LR of the previous pixel (and its minimum)
     logic [7:0]    gl_q;   // grey of the previous pixel
-    logic [PV-1:0] l_lr, l_t;
-    logic [PathCostW-1:0] m_lr, m_t;
+    logic [PVL-1:0] l_lr, l_t, p_lr, p_t;
+    logic [PathCostW-1:0] m_lr, m_t, lo_lr, hi_lr, lo_t, hi_t;
+    logic [PV-1:0] v_lr, v_t;                 // the pixel's whole vectors (at its last beat)
+    logic [PathCostW-1:0] n_lr, n_t;          // and their minima
 
-    assign steps[PLR*8 +: 8] = absdiff(g0_q, gl_q);
-    assign steps[PT*8 +: 8]  = absdiff(g0_q, g_r1_q);
+    assign steps[PLR*8 +: 8] = absdiff(g0_q8, gl_q);
+    assign steps[PT*8 +: 8]  = absdiff(g0_q8, g_r1_q);
 
-    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1)) u_lr (
+    csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_lr (
+      .vec_i(lr_q[PV-1:0]), .g_i(g0_q), .grp_o(p_lr), .lo_o(lo_lr), .hi_o(hi_lr));
+    csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_t (
+      .vec_i(t_r1_q[PV-1:0]), .g_i(g0_q), .grp_o(p_t), .lo_o(lo_t), .hi_o(hi_t));
+    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_lr (
       .clk_i, .ce_i(f0),
-      .cost_i(c0_q), .prev_i(lr_q[PV-1:0]), .prev_min_i(lr_q[PV +: PathCostW]), .valid_i(!sol0_q),
+      .cost_i(c0_q), .prev_i(p_lr), .prev_min_i(lr_q[PV +: PathCostW]),
+      .lane_base_i(base0), .nb_lo_i(lo_lr), .nb_hi_i(hi_lr), .valid_i(!sol0_q),
       .p1_i, .p2e_i(p2e[PLR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_lr), .min_o(m_lr));
-    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1)) u_t (
+    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_t (
       .clk_i, .ce_i(f0),
-      .cost_i(c0_q), .prev_i(t_r1_q[PV-1:0]), .prev_min_i(t_r1_q[PV +: PathCostW]), .valid_i(!row00_q),
+      .cost_i(c0_q), .prev_i(p_t), .prev_min_i(t_r1_q[PV +: PathCostW]),
+      .lane_base_i(base0), .nb_lo_i(lo_t), .nb_hi_i(hi_t), .valid_i(!row00_q),
       .p1_i, .p2e_i(p2e[PT*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_t), .min_o(m_t));
+    csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_lr (
+      .clk_i, .en_i(f0), .g_i(g0_q), .l_i(l_lr), .min_i(m_lr), .full_o(v_lr), .min_o(n_lr));
+    csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_t (
+      .clk_i, .en_i(f0), .g_i(g0_q), .l_i(l_t), .min_i(m_t), .full_o(v_t), .min_o(n_t));
 
-    logic [MaxDisp*FwdCostW-1:0] fsum;
+    logic [L*FwdCostW-1:0] fsum;   // the beat's lanes of F
     if (P8) begin : g_diag_fwd
       logic [7:0]    g_r2_q;
       logic [PE-1:0] tl_rd, tr_rd, tl_r1_q, tl_r2_q;
-      logic [PV-1:0] l_tl, l_tr;
-      logic [PathCostW-1:0] m_tl, m_tr;
+      logic [PVL-1:0] l_tl, l_tr, p_tl, p_tr;
+      logic [PathCostW-1:0] m_tl, m_tr, lo_tl, hi_tl, lo_tr, hi_tr, n_tl, n_tr;
+      logic [PV-1:0] v_tl, v_tr;
       assign tr_rd = fwd_rd[2*PE +: PE];
       assign tl_rd = fwd_rd[0*PE +: PE];
-      assign steps[PTL*8 +: 8] = absdiff(g0_q, g_r2_q);
-      assign steps[PTR*8 +: 8] = absdiff(g0_q, g_rd);
-      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1)) u_tl (
+      assign steps[PTL*8 +: 8] = absdiff(g0_q8, g_r2_q);
+      assign steps[PTR*8 +: 8] = absdiff(g0_q8, g_rd);
+      csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_tl (
+        .vec_i(tl_r2_q[PV-1:0]), .g_i(g0_q), .grp_o(p_tl), .lo_o(lo_tl), .hi_o(hi_tl));
+      csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_tr (
+        .vec_i(tr_rd[PV-1:0]), .g_i(g0_q), .grp_o(p_tr), .lo_o(lo_tr), .hi_o(hi_tr));
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_tl (
         .clk_i, .ce_i(f0),
-        .cost_i(c0_q), .prev_i(tl_r2_q[PV-1:0]), .prev_min_i(tl_r2_q[PV +: PathCostW]),
-        .valid_i(!row00_q && !sol0_q),
+        .cost_i(c0_q), .prev_i(p_tl), .prev_min_i(tl_r2_q[PV +: PathCostW]),
+        .lane_base_i(base0), .nb_lo_i(lo_tl), .nb_hi_i(hi_tl), .valid_i(!row00_q && !sol0_q),
         .p1_i, .p2e_i(p2e[PTL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_tl), .min_o(m_tl));
-      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1)) u_tr (
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_tr (
         .clk_i, .ce_i(f0),
-        .cost_i(c0_q), .prev_i(tr_rd[PV-1:0]), .prev_min_i(tr_rd[PV +: PathCostW]),
-        .valid_i(!row00_q && !eol0_q),
+        .cost_i(c0_q), .prev_i(p_tr), .prev_min_i(tr_rd[PV +: PathCostW]),
+        .lane_base_i(base0), .nb_lo_i(lo_tr), .nb_hi_i(hi_tr), .valid_i(!row00_q && !eol0_q),
         .p1_i, .p2e_i(p2e[PTR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_tr), .min_o(m_tr));
-      assign fwd_wr = {g0_q, m_tr, l_tr, m_t, l_t, m_tl, l_tl};
+      csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_tl (
+        .clk_i, .en_i(f0), .g_i(g0_q), .l_i(l_tl), .min_i(m_tl), .full_o(v_tl), .min_o(n_tl));
+      csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_tr (
+        .clk_i, .en_i(f0), .g_i(g0_q), .l_i(l_tr), .min_i(m_tr), .full_o(v_tr), .min_o(n_tr));
+      assign fwd_wr = {g0_q8, n_tr, v_tr, n_t, v_t, n_tl, v_tl};
       always_ff @(posedge clk_i) begin
-        if (f0) begin
+        if (pf0) begin
           g_r2_q  <= g_r1_q;
           tl_r2_q <= tl_r1_q;
           tl_r1_q <= tl_rd;
         end
       end
       always_comb begin
-        for (int d = 0; d < MaxDisp; d++) begin
+        for (int d = 0; d < L; d++) begin
           fsum[d*FwdCostW +: FwdCostW] = FwdCostW'(l_lr[d*PathCostW +: PathCostW]) +
                                          FwdCostW'(l_tl[d*PathCostW +: PathCostW]) +
                                          FwdCostW'(l_t[d*PathCostW +: PathCostW]) +
@@ -252,28 +300,30 @@ module csgm_aggregate #(
     end else begin : g_axis_fwd
       logic unused_eol0;   // only TR needs the row end
       assign unused_eol0 = eol0_q;
-      assign fwd_wr = {g0_q, m_t, l_t};
+      assign fwd_wr = {g0_q8, n_t, v_t};
       always_comb begin
-        for (int d = 0; d < MaxDisp; d++) begin
+        for (int d = 0; d < L; d++) begin
           fsum[d*FwdCostW +: FwdCostW] = FwdCostW'(l_lr[d*PathCostW +: PathCostW]) +
                                          FwdCostW'(l_t[d*PathCostW +: PathCostW]);
         end
       end
     end
+    logic [0:0] unused_fmin;
+    csgm_lane_acc #(.Width(FwdCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(1)) u_acc_f (
+      .clk_i, .en_i(f0), .g_i(g0_q), .l_i(fsum), .min_i(1'b0), .full_o(rs_fsum), .min_o(unused_fmin));
 
     always_ff @(posedge clk_i) begin
-      if (f0) begin
-        lr_q    <= {m_lr, l_lr};
-        gl_q    <= g0_q;
+      if (pf0) begin
+        lr_q    <= {n_lr, v_lr};
+        gl_q    <= g0_q8;
         g_r1_q  <= g_rd;
         t_r1_q  <= t_rd;
       end
     end
-    assign rs_valid  = v0_q;
-    assign rs_g      = g0_q;
+    assign rs_valid  = v0_q && 32'(g0_q) == F - 1;
+    assign rs_g      = g0_q8;
     assign rs_cl     = cl0_q;
     assign rs_cr     = cr0_q;
-    assign rs_fsum   = fsum;
     assign rs_eol    = eol0_q;
     assign fwd_empty = !v0_q;
   end else begin : g_wave
@@ -383,7 +433,7 @@ module csgm_aggregate #(
                     .WriteRaster(1'b1), .MemStyle(csgm_params_pkg::MemStripe)) u_stripe (
     .clk_i, .rst_ni, .width_i, .height_i,
     .in_valid_i(v1_q), .in_ready_o(rev_in_ready), .in_data_i(sb_in_q),
-    .out_valid_o(a_valid), .out_ready_i(ce_c), .out_data_o(a_data), .out_x_o(a_x), .out_y_o(a_y),
+    .out_valid_o(a_valid), .out_ready_i(ce_c && c_last), .out_data_o(a_data), .out_x_o(a_x), .out_y_o(a_y),
     .out_flags_o(a_flags), .out_pass_row0_o(a_row0), .rd_fire_o(unused_rd_fire), .rd_x_o(unused_rd_x)
   );
 
@@ -392,13 +442,28 @@ module csgm_aggregate #(
   // K-row wavefront (g_bwd_wave, csgm_interleave_paths with Passes).  s_*: the sum and the
   // position in backward order, into the output register.
   logic out_valid_q, vc_q, ce_b, c_take, s_valid, bwd_empty;
-  logic [MaxDisp*AggCostW-1:0] ssum;
+  logic [L*AggCostW-1:0]       ssum;   // the beat's lanes of S
   logic [XW-1:0]               s_x;
   logic [YW-1:0]               s_y;
   logic [csgm_pkg::FlagsW-1:0] s_flags;
   assign ce_b   = !out_valid_q || out_ready_i;
   assign ce_c   = !vc_q || c_take;
-  assign a_fire = a_valid && ce_c;
+  // lane folding: the stripe buffer's word of a pixel stays at its output for the pixel's F beats
+  // (gc_q: the beat made from it next); it is taken (a_fire) with the last
+  logic [GW-1:0] gc_q;
+  logic          c_last, c_beat, c_first;
+  assign c_last  = 32'(gc_q) == F - 1;
+  assign c_beat  = a_valid && ce_c;
+  assign c_first = c_beat && gc_q == '0;
+  assign a_fire  = c_beat && c_last;
+  if (F > 1) begin : g_c_beats
+    always_ff @(posedge clk_i) begin
+      if (!rst_ni) gc_q <= '0;
+      else if (c_beat) gc_q <= c_last ? '0 : gc_q + GW'(1);
+    end
+  end else begin : g_c_one_beat
+    assign gc_q = '0;
+  end
 
   // C: the second cost unit (window of cR, see the header), one register stage
   logic [FBW-1:0]     a_fwd;
@@ -449,15 +514,25 @@ module csgm_aggregate #(
     popcount = '0;
     for (int b = 0; b < CB; b++) popcount = popcount + CostW'(v[b]);
   endfunction
-  logic [MaxDisp*CostW-1:0] cost_a;
+  // the beat's lanes: L popcounts on the window's group gc_q, and F' of those lanes
+  logic [L*CB-1:0]       win_g;
+  logic [L*FwdCostW-1:0] fexp_g;
+  logic [CB-1:0]         unused_wlo, unused_whi;
+  logic [FwdCostW-1:0]   unused_flo, unused_fhi;
+  csgm_lane_sel #(.Width(CB), .Lanes(L), .Groups(F), .GW(GW)) u_sel_win (
+    .vec_i(win_d), .g_i(gc_q), .grp_o(win_g), .lo_o(unused_wlo), .hi_o(unused_whi));
+  csgm_lane_sel #(.Width(FwdCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_fexp (
+    .vec_i(a_fexp), .g_i(gc_q), .grp_o(fexp_g), .lo_o(unused_flo), .hi_o(unused_fhi));
+  logic [L*CostW-1:0] cost_a;
   always_comb begin
-    for (int d = 0; d < MaxDisp; d++) begin
-      cost_a[d*CostW +: CostW] = (32'(d) < 32'(num_disp_i)) ? popcount(a_cl ^ win_d[d*CB +: CB]) : '0;
+    for (int i = 0; i < L; i++) begin
+      cost_a[i*CostW +: CostW] = (32'(gc_q) * L + 32'(i) < 32'(num_disp_i)) ? popcount(a_cl ^ win_g[i*CB +: CB]) : '0;
     end
   end
 
-  logic [MaxDisp*CostW-1:0]    cb;
-  logic [MaxDisp*FwdCostW-1:0] fb;
+  logic [L*CostW-1:0]          cb;
+  logic [L*FwdCostW-1:0]       fb;
+  logic [GW-1:0]               gb0;   // beat index of the path stage's beat
   logic [7:0]                  gb;
   logic [XW-1:0]               b0_x;
   logic [YW-1:0]               b0_y;
@@ -468,10 +543,11 @@ module csgm_aggregate #(
     else if (ce_c) vc_q <= a_valid;
   end
   always_ff @(posedge clk_i) begin
-    if (a_fire) begin
-      win_q    <= win_d;
+    if (a_fire) win_q <= win_d;
+    if (c_beat) begin
       cb       <= cost_a;
-      fb       <= a_fexp;
+      fb       <= fexp_g;
+      gb0      <= gc_q;
       gb       <= a_g;
       b0_x     <= a_x;
       b0_y     <= a_y;
@@ -481,19 +557,22 @@ module csgm_aggregate #(
   end
 
   if (RowsInterleave == 1) begin : g_bwd_raster
-    logic vb1_q, b0;
+    logic vb1_q, b0, pb0;
     assign c_take = ce_b;
     assign b0     = vc_q && ce_b;
-    // the row-below line buffer, read as a pixel enters the path stage (in step with it)
+    assign pb0    = b0 && 32'(gb0) == F - 1;   // the pixel's last beat
+    // the row-below line buffer, read as a pixel's first beat enters the path stage (in step with it)
     logic [XW-1:0]  bwd_raddr;
     logic [LBW-1:0] bwd_rd, bwd_wr;
+    logic [DispCountW-1:0] base_b;
+    assign base_b    = DispCountW'(32'(gb0) * L);
     assign bwd_raddr = (a_x == '0) ? width_i - XW'(1) : a_x - XW'(1);
     csgm_ram_sdp #(.Depth(MaxWidth), .Width(LBW), .MemStyle(csgm_params_pkg::MemPathLines)) u_bwd_line (
       .clk_i,
-      .we_i   (b0),
+      .we_i   (pb0),
       .waddr_i(LAW'(b0_x)),
       .wdata_i(bwd_wr),
-      .re_i   (a_fire),
+      .re_i   (c_first),
       .raddr_i(LAW'(bwd_raddr)),
       .rdata_o(bwd_rd)
     );
@@ -510,32 +589,45 @@ module csgm_aggregate #(
     assign eol_b = b0_flags[csgm_pkg::FlagEol];   // x = 0
     assign below = !b0_row0;                      // the row below belongs to this pass
 
-    logic [PV-1:0] l_rl, l_b;
-    logic [PathCostW-1:0] m_rl, m_b;
+    logic [PVL-1:0] l_rl, l_b, p_rl, p_b;
+    logic [PathCostW-1:0] m_rl, m_b, lo_rl, hi_rl, lo_b, hi_b, n_rl, n_b;
+    logic [PV-1:0] v_rl, v_b;
     assign steps[PRL*8 +: 8] = absdiff(gb, gr_q);
     assign steps[PB*8 +: 8]  = absdiff(gb, gb_r1_q);
 
-    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1)) u_rl (
+    csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_rl (
+      .vec_i(rl_q[PV-1:0]), .g_i(gb0), .grp_o(p_rl), .lo_o(lo_rl), .hi_o(hi_rl));
+    csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_b (
+      .vec_i(b_r1_q[PV-1:0]), .g_i(gb0), .grp_o(p_b), .lo_o(lo_b), .hi_o(hi_b));
+    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_rl (
       .clk_i, .ce_i(b0),
-      .cost_i(cb), .prev_i(rl_q[PV-1:0]), .prev_min_i(rl_q[PV +: PathCostW]), .valid_i(!sol_b),
+      .cost_i(cb), .prev_i(p_rl), .prev_min_i(rl_q[PV +: PathCostW]),
+      .lane_base_i(base_b), .nb_lo_i(lo_rl), .nb_hi_i(hi_rl), .valid_i(!sol_b),
       .p1_i, .p2e_i(p2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_rl), .min_o(m_rl));
-    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1)) u_b (
+    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_b (
       .clk_i, .ce_i(b0),
-      .cost_i(cb), .prev_i(b_r1_q[PV-1:0]), .prev_min_i(b_r1_q[PV +: PathCostW]), .valid_i(below),
+      .cost_i(cb), .prev_i(p_b), .prev_min_i(b_r1_q[PV +: PathCostW]),
+      .lane_base_i(base_b), .nb_lo_i(lo_b), .nb_hi_i(hi_b), .valid_i(below),
       .p1_i, .p2e_i(p2e[PB*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_b), .min_o(m_b));
+    csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_rl (
+      .clk_i, .en_i(b0), .g_i(gb0), .l_i(l_rl), .min_i(m_rl), .full_o(v_rl), .min_o(n_rl));
+    csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_b (
+      .clk_i, .en_i(b0), .g_i(gb0), .l_i(l_b), .min_i(m_b), .full_o(v_b), .min_o(n_b));
 
-    // B1: the backward paths and F
-    logic [PV-1:0]               l_rl1_q, l_b1_q;
-    logic [MaxDisp*FwdCostW-1:0] f1_q;
+    // B1: the backward paths and F (the beat's lanes)
+    logic [PVL-1:0]              l_rl1_q, l_b1_q;
+    logic [L*FwdCostW-1:0]       f1_q;
     logic [XW-1:0]               x1_q;
     logic [YW-1:0]               y1_q;
     logic [csgm_pkg::FlagsW-1:0] flags1_q;
     always_ff @(posedge clk_i) begin
-      if (b0) begin
-        rl_q     <= {m_rl, l_rl};
+      if (pb0) begin
+        rl_q     <= {n_rl, v_rl};
         gr_q     <= gb;
         gb_r1_q  <= gb_rd;
         b_r1_q   <= b_rd;
+      end
+      if (b0) begin
         l_rl1_q  <= l_rl;
         l_b1_q   <= l_b;
         f1_q     <= fb;
@@ -549,32 +641,45 @@ module csgm_aggregate #(
     if (P8) begin : g_diag_bwd
       logic [7:0]    gb_r2_q;
       logic [PE-1:0] br_rd, bl_rd, br_r1_q, br_r2_q;
-      logic [PV-1:0] l_br, l_bl, l_br1_q, l_bl1_q;
-      logic [PathCostW-1:0] m_br, m_bl;
+      logic [PVL-1:0] l_br, l_bl, l_br1_q, l_bl1_q, p_br, p_bl;
+      logic [PathCostW-1:0] m_br, m_bl, lo_br, hi_br, lo_bl, hi_bl, n_br, n_bl;
+      logic [PV-1:0] v_br, v_bl;
       assign br_rd = bwd_rd[2*PE +: PE];
       assign bl_rd = bwd_rd[0*PE +: PE];
       assign steps[PBR*8 +: 8] = absdiff(gb, gb_r2_q);
       assign steps[PBL*8 +: 8] = absdiff(gb, gb_rd);
-      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1)) u_br (
+      csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_br (
+        .vec_i(br_r2_q[PV-1:0]), .g_i(gb0), .grp_o(p_br), .lo_o(lo_br), .hi_o(hi_br));
+      csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_bl (
+        .vec_i(bl_rd[PV-1:0]), .g_i(gb0), .grp_o(p_bl), .lo_o(lo_bl), .hi_o(hi_bl));
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_br (
         .clk_i, .ce_i(b0),
-        .cost_i(cb), .prev_i(br_r2_q[PV-1:0]), .prev_min_i(br_r2_q[PV +: PathCostW]), .valid_i(below && !sol_b),
+        .cost_i(cb), .prev_i(p_br), .prev_min_i(br_r2_q[PV +: PathCostW]),
+        .lane_base_i(base_b), .nb_lo_i(lo_br), .nb_hi_i(hi_br), .valid_i(below && !sol_b),
         .p1_i, .p2e_i(p2e[PBR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_br), .min_o(m_br));
-      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1)) u_bl (
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_bl (
         .clk_i, .ce_i(b0),
-        .cost_i(cb), .prev_i(bl_rd[PV-1:0]), .prev_min_i(bl_rd[PV +: PathCostW]), .valid_i(below && !eol_b),
+        .cost_i(cb), .prev_i(p_bl), .prev_min_i(bl_rd[PV +: PathCostW]),
+        .lane_base_i(base_b), .nb_lo_i(lo_bl), .nb_hi_i(hi_bl), .valid_i(below && !eol_b),
         .p1_i, .p2e_i(p2e[PBL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_bl), .min_o(m_bl));
-      assign bwd_wr = {gb, m_br, l_br, m_b, l_b, m_bl, l_bl};
+      csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_br (
+        .clk_i, .en_i(b0), .g_i(gb0), .l_i(l_br), .min_i(m_br), .full_o(v_br), .min_o(n_br));
+      csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_bl (
+        .clk_i, .en_i(b0), .g_i(gb0), .l_i(l_bl), .min_i(m_bl), .full_o(v_bl), .min_o(n_bl));
+      assign bwd_wr = {gb, n_br, v_br, n_b, v_b, n_bl, v_bl};
       always_ff @(posedge clk_i) begin
-        if (b0) begin
+        if (pb0) begin
           gb_r2_q <= gb_r1_q;
           br_r2_q <= br_r1_q;
           br_r1_q <= br_rd;
+        end
+        if (b0) begin
           l_br1_q <= l_br;
           l_bl1_q <= l_bl;
         end
       end
       always_comb begin
-        for (int d = 0; d < MaxDisp; d++) begin
+        for (int d = 0; d < L; d++) begin
           ssum[d*AggCostW +: AggCostW] = AggCostW'(f1_q[d*FwdCostW +: FwdCostW]) +
                                          AggCostW'(l_rl1_q[d*PathCostW +: PathCostW]) +
                                          AggCostW'(l_br1_q[d*PathCostW +: PathCostW]) +
@@ -585,9 +690,9 @@ module csgm_aggregate #(
     end else begin : g_axis_bwd
       logic unused_eol_b;  // only BL needs the row end
       assign unused_eol_b = eol_b;
-      assign bwd_wr = {gb, m_b, l_b};
+      assign bwd_wr = {gb, n_b, v_b};
       always_comb begin
-        for (int d = 0; d < MaxDisp; d++) begin
+        for (int d = 0; d < L; d++) begin
           ssum[d*AggCostW +: AggCostW] = AggCostW'(f1_q[d*FwdCostW +: FwdCostW]) +
                                          AggCostW'(l_rl1_q[d*PathCostW +: PathCostW]) +
                                          AggCostW'(l_b1_q[d*PathCostW +: PathCostW]);
@@ -622,8 +727,8 @@ module csgm_aggregate #(
       .idle_o(w_idle)
     );
     assign bwd_empty = w_idle && !vc_q;
-    logic unused_row0;   // the wavefront knows each pass's first row
-    assign unused_row0 = b0_row0;
+    logic unused_row0;   // the wavefront knows each pass's first row (and is never folded)
+    assign unused_row0 = b0_row0 ^ (^gb0) ^ c_first;
     assign steps[PRL*8 +: 8] = w_steps[0*8 +: 8];
     assign steps[PB*8 +: 8]  = w_steps[2*8 +: 8];
     if (P8) begin : g_diag_ports
@@ -659,7 +764,7 @@ module csgm_aggregate #(
   assign out_valid_o = out_valid_q;
 
 `ifndef SYNTHESIS
-  csgm_stream_check #(.Width(MaxDisp*AggCostW + XW + YW + csgm_pkg::FlagsW), .Name("aggregate out")) u_check_out (
+  csgm_stream_check #(.Width(L*AggCostW + XW + YW + csgm_pkg::FlagsW), .Name("aggregate out")) u_check_out (
     .clk_i, .rst_ni, .valid_i(out_valid_o), .ready_i(out_ready_i),
     .data_i({out_s_o, out_x_o, out_y_o, out_flags_o})
   );

@@ -4,6 +4,13 @@
 // no part in the neighbours or the minimum.  csgm_aggregate instantiates one unit per direction;
 // it registers the outputs (the LR/RL recurrences close their loop through that register).
 //
+// Lane folding (Lanes < MaxDisp, docs/rtl.md "Lane folding"): the unit computes the Lanes lanes
+// d = lane_base_i .. lane_base_i + Lanes - 1 of the step; nb_lo_i = L(q, lane_base_i - 1) and
+// nb_hi_i = L(q, lane_base_i + Lanes) are the neighbours across the group's edges (used while
+// they exist and are active), prev_min_i is the minimum over all D lanes of the predecessor, and
+// min_o is the minimum over this group's active lanes only (all ones when it has none).  With
+// Lanes = MaxDisp, lane_base_i = 0 and the neighbours unused: the unit of every lane at once.
+//
 // Stages = 1 (PathStages of every configuration with rows_interleave = 1): combinational,
 // clk_i/ce_i unused.  Stages = 2 .. log2(MaxDisp) + 2: the step over that many cycles (Stages - 1
 // registers, all advancing with ce_i; l_o/min_o are those of the inputs Stages - 1 enabled cycles
@@ -15,29 +22,36 @@ module csgm_sgm_path #(
   parameter int CostW      = csgm_params_pkg::CostW,
   parameter int PathCostW  = csgm_params_pkg::PathCostW,
   parameter int DispCountW = csgm_params_pkg::DispCountW,
-  parameter int Stages     = csgm_params_pkg::PathStages
+  parameter int Stages     = csgm_params_pkg::PathStages,
+  parameter int Lanes      = MaxDisp   // lanes computed (a lane group of a folded core)
 ) (
   input  logic                         clk_i,       // Stages > 1 only
   input  logic                         ce_i,        // Stages > 1 only: the registers advance
-  input  logic [MaxDisp*CostW-1:0]     cost_i,
-  input  logic [MaxDisp*PathCostW-1:0] prev_i,
+  input  logic [Lanes*CostW-1:0]       cost_i,
+  input  logic [Lanes*PathCostW-1:0]   prev_i,
   input  logic [PathCostW-1:0]         prev_min_i,
+  input  logic [DispCountW-1:0]        lane_base_i, // d of lane 0 (0 unless folded)
+  input  logic [PathCostW-1:0]         nb_lo_i,     // L(q, lane_base_i - 1) (folded)
+  input  logic [PathCostW-1:0]         nb_hi_i,     // L(q, lane_base_i + Lanes) (folded)
   input  logic                         valid_i,     // the predecessor exists
   input  logic [PathCostW-1:0]         p1_i,
   input  logic [PathCostW-1:0]         p2e_i,       // P2 of this step (adaptive or not)
   input  logic [DispCountW-1:0]        num_disp_i,
-  output logic [MaxDisp*PathCostW-1:0] l_o,
+  output logic [Lanes*PathCostW-1:0]   l_o,
   output logic [PathCostW-1:0]         min_o
 );
   localparam int W  = PathCostW + 2;  // sums of two path-width values
-  localparam int LV = $clog2(MaxDisp) > 0 ? $clog2(MaxDisp) : 1;
-  localparam int Np = 1 << $clog2(MaxDisp);
+  localparam int LV = $clog2(Lanes) > 0 ? $clog2(Lanes) : 1;
+  localparam int Np = 1 << LV;
   localparam int TS = (Stages >= 3) ? Stages - 2 : 1;   // stages of the minimum tree
 
 `ifndef SYNTHESIS
 `ifndef __ICARUS__
   if (Stages < 1 || Stages > LV + 2) begin : g_stages_check
-    $error("csgm_sgm_path: Stages must be 1 .. log2(MaxDisp) + 2");
+    $error("csgm_sgm_path: Stages must be 1 .. log2(Lanes) + 2");
+  end
+  if (Lanes < 1 || MaxDisp % Lanes != 0) begin : g_lanes_check
+    $error("csgm_sgm_path: Lanes must divide MaxDisp");
   end
 `endif
 `endif
@@ -46,71 +60,79 @@ module csgm_sgm_path #(
   // v(d) = min(min(L(q,d), L(q,d-1) + P1), min(L(q,d+1) + P1, m + P2e)) (the neighbour d+1 only
   // while d+1 < num_disp), and C - m ahead of L = (C - m) + v (modulo 2^W: the same L)
   logic [W-1:0] jump;
-  logic [MaxDisp*W-1:0] m1a, m2a, cma;
+  logic [Lanes*W-1:0] m1a, m2a, cma;
+  logic [PathCostW-1:0] lo_a, hi_a;   // the neighbours d-1, d+1 of each lane
   assign jump = W'(prev_min_i) + W'(p2e_i);
   always_comb begin
-    for (int d = 0; d < MaxDisp; d++) begin
-      m1a[d*W +: W] = W'(prev_i[d*PathCostW +: PathCostW]);
-      if (d >= 1) begin
-        if (W'(prev_i[(d-1)*PathCostW +: PathCostW]) + W'(p1_i) < m1a[d*W +: W])
-          m1a[d*W +: W] = W'(prev_i[(d-1)*PathCostW +: PathCostW]) + W'(p1_i);
+    for (int i = 0; i < Lanes; i++) begin
+      m1a[i*W +: W] = W'(prev_i[i*PathCostW +: PathCostW]);
+      lo_a = (i >= 1) ? prev_i[((i >= 1) ? i - 1 : 0)*PathCostW +: PathCostW] : nb_lo_i;
+      if (i >= 1 || lane_base_i != '0) begin
+        if (W'(lo_a) + W'(p1_i) < m1a[i*W +: W]) m1a[i*W +: W] = W'(lo_a) + W'(p1_i);
       end
-      m2a[d*W +: W] = jump;
-      if (d + 1 < MaxDisp) begin
-        if (32'(d + 1) < 32'(num_disp_i) &&
-            W'(prev_i[(d+1)*PathCostW +: PathCostW]) + W'(p1_i) < jump)
-          m2a[d*W +: W] = W'(prev_i[(d+1)*PathCostW +: PathCostW]) + W'(p1_i);
+      m2a[i*W +: W] = jump;
+      hi_a = (i + 1 < Lanes) ? prev_i[((i + 1 < Lanes) ? i + 1 : i)*PathCostW +: PathCostW] : nb_hi_i;
+      if (32'(lane_base_i) + 32'(i + 1) < 32'(MaxDisp)) begin
+        if (32'(lane_base_i) + 32'(i + 1) < 32'(num_disp_i) && W'(hi_a) + W'(p1_i) < jump)
+          m2a[i*W +: W] = W'(hi_a) + W'(p1_i);
       end
-      cma[d*W +: W] = W'(cost_i[d*CostW +: CostW]) - W'(prev_min_i);
+      cma[i*W +: W] = W'(cost_i[i*CostW +: CostW]) - W'(prev_min_i);
     end
   end
 
   // register A (Stages >= 3)
-  logic [MaxDisp*W-1:0]     m1b, m2b, cmb;
-  logic [MaxDisp*CostW-1:0] cb;
+  logic [Lanes*W-1:0]       m1b, m2b, cmb;
+  logic [Lanes*CostW-1:0]   cb;
   logic                     okb;
+  logic [DispCountW-1:0]    baseb, basec;
   if (Stages >= 3) begin : g_reg_a
     always_ff @(posedge clk_i) begin
       if (ce_i) begin
-        m1b <= m1a;
-        m2b <= m2a;
-        cmb <= cma;
-        cb  <= cost_i;
-        okb <= valid_i;
+        m1b   <= m1a;
+        m2b   <= m2a;
+        cmb   <= cma;
+        cb    <= cost_i;
+        okb   <= valid_i;
+        baseb <= lane_base_i;
       end
     end
   end else begin : g_wire_a
-    assign m1b = m1a;
-    assign m2b = m2a;
-    assign cmb = cma;
-    assign cb  = cost_i;
-    assign okb = valid_i;
+    assign m1b   = m1a;
+    assign m2b   = m2a;
+    assign cmb   = cma;
+    assign cb    = cost_i;
+    assign okb   = valid_i;
+    assign baseb = lane_base_i;
   end
 
   // ---- B: L = (C - m) + v; v >= m always (every candidate is at least m), and L <= CostMax + P2 fits
-  logic [MaxDisp*PathCostW-1:0] lb;
-  logic [W-1:0] vb [MaxDisp];
+  logic [Lanes*PathCostW-1:0] lb;
+  logic [W-1:0] vb [Lanes];
   always_comb begin
-    for (int d = 0; d < MaxDisp; d++) begin
-      vb[d] = (m2b[d*W +: W] < m1b[d*W +: W]) ? m2b[d*W +: W] : m1b[d*W +: W];
-      if (32'(d) >= 32'(num_disp_i)) begin
-        lb[d*PathCostW +: PathCostW] = '0;
+    for (int i = 0; i < Lanes; i++) begin
+      vb[i] = (m2b[i*W +: W] < m1b[i*W +: W]) ? m2b[i*W +: W] : m1b[i*W +: W];
+      if (32'(baseb) + 32'(i) >= 32'(num_disp_i)) begin
+        lb[i*PathCostW +: PathCostW] = '0;
       end else if (!okb) begin
-        lb[d*PathCostW +: PathCostW] = PathCostW'(cb[d*CostW +: CostW]);
+        lb[i*PathCostW +: PathCostW] = PathCostW'(cb[i*CostW +: CostW]);
       end else begin
-        lb[d*PathCostW +: PathCostW] = PathCostW'(cmb[d*W +: W] + vb[d]);
+        lb[i*PathCostW +: PathCostW] = PathCostW'(cmb[i*W +: W] + vb[i]);
       end
     end
   end
 
   // register B (Stages >= 2): L
-  logic [MaxDisp*PathCostW-1:0] lc;
+  logic [Lanes*PathCostW-1:0] lc;
   if (Stages >= 2) begin : g_reg_b
     always_ff @(posedge clk_i) begin
-      if (ce_i) lc <= lb;
+      if (ce_i) begin
+        lc    <= lb;
+        basec <= baseb;
+      end
     end
   end else begin : g_wire_b
-    assign lc = lb;
+    assign lc    = lb;
+    assign basec = baseb;
   end
 
   // ---- C: minimum over the active lanes, a binary tree in heap order -------------------------
@@ -121,7 +143,7 @@ module csgm_sgm_path #(
   logic [PathCostW-1:0] ta, tb;
   always_comb begin
     for (int i = 0; i < Np; i++) begin
-      t[Np + i] = (i < MaxDisp && 32'(i) < 32'(num_disp_i)) ? lc[(i % MaxDisp)*PathCostW +: PathCostW] : '1;
+      t[Np + i] = (i < Lanes && 32'(basec) + 32'(i) < 32'(num_disp_i)) ? lc[(i % Lanes)*PathCostW +: PathCostW] : '1;
     end
     for (int j = 1; j <= LV; j++) begin
       for (int i = 0; i < (Np >> j); i++) begin
@@ -142,8 +164,8 @@ module csgm_sgm_path #(
       for (int i = 1; i < 2 * Np; i++) tq[i] = t[i];
     end
   end
-  logic [MaxDisp*PathCostW-1:0] ld;
-  csgm_delay #(.Width(MaxDisp * PathCostW), .Depth(TS - 1)) u_l_delay (
+  logic [Lanes*PathCostW-1:0] ld;
+  csgm_delay #(.Width(Lanes * PathCostW), .Depth(TS - 1)) u_l_delay (
     .clk_i, .ce_i, .d_i(lc), .q_o(ld));
   always_comb begin
     l_o   = ld;

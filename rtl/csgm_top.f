@@ -11,6 +11,10 @@ csgm_census.sv
 csgm_disp_offset.sv
 csgm_cost.sv
 csgm_sgm_path.sv
+csgm_lane_sel.sv
+csgm_lane_acc.sv
+csgm_lanes_scatter.sv
+csgm_lanes_gather.sv
 csgm_p2_table.sv
 csgm_stripe_rev.sv
 csgm_interleave.sv

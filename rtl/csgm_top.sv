@@ -312,18 +312,47 @@ module csgm_top #(
     .out_grey_o(co_g), .out_flags_o(co_f)
   );
 
+  // lane folding (LaneGroups = F > 1, docs/rtl.md "Lane folding"): csgm_aggregate takes and gives
+  // F beats of Lanes lanes per pixel; the cost and WTA stages around it still take whole vectors
+  localparam int Lanes = csgm_params_pkg::Lanes;
+  localparam int LaneGroups = csgm_params_pkg::LaneGroups;
+  localparam int CPayW = 2 * CensusBits + 8 + FlagsW;
+  logic                        cb_v, cb_r;
+  logic [Lanes*CostW-1:0]      cb_c;
+  logic [CensusBits-1:0]       cb_cl, cb_cr;
+  logic [7:0]                  cb_g;
+  logic [FlagsW-1:0]           cb_f;
+  logic                        ab_v, ab_r;
+  logic [Lanes*AggCostW-1:0]   ab_s;
+  logic [XW-1:0]               ab_x;
+  logic [YW-1:0]               ab_y;
+  logic [FlagsW-1:0]           ab_f;
   logic                        ag_v, ag_r;
   logic [MaxDisp*AggCostW-1:0] ag_s;
   logic [XW-1:0]               ag_x;
   logic [YW-1:0]               ag_y;
   logic [FlagsW-1:0]           ag_f;
+  if (LaneGroups > 1) begin : g_fold_adapt
+    csgm_lanes_scatter #(.Width(CostW), .Lanes(Lanes), .Groups(LaneGroups), .PayW(CPayW)) u_scatter (
+      .clk_i, .rst_ni, .in_valid_i(co_v), .in_ready_o(co_r), .in_data_i(co_c),
+      .in_pay_i({co_cl, co_cr, co_g, co_f}),
+      .out_valid_o(cb_v), .out_ready_i(cb_r), .out_data_o(cb_c), .out_pay_o({cb_cl, cb_cr, cb_g, cb_f}));
+    csgm_lanes_gather #(.Width(AggCostW), .Lanes(Lanes), .Groups(LaneGroups), .PayW(XW + YW + FlagsW)) u_gather (
+      .clk_i, .rst_ni, .in_valid_i(ab_v), .in_ready_o(ab_r), .in_data_i(ab_s), .in_pay_i({ab_x, ab_y, ab_f}),
+      .out_valid_o(ag_v), .out_ready_i(ag_r), .out_data_o(ag_s), .out_pay_o({ag_x, ag_y, ag_f}));
+  end else begin : g_unfolded
+    assign {cb_v, cb_c, cb_cl, cb_cr, cb_g, cb_f} = {co_v, co_c, co_cl, co_cr, co_g, co_f};
+    assign co_r = cb_r;
+    assign {ag_v, ag_s, ag_x, ag_y, ag_f} = {ab_v, ab_s, ab_x, ab_y, ab_f};
+    assign ab_r = ag_r;
+  end
   csgm_aggregate u_aggregate (
     .clk_i, .rst_ni, .width_i(r_width_q), .height_i(r_height_q), .num_disp_i(r_nd_q),
     .p1_i(r_p1_q), .p2_i(r_p2_q), .p2_adaptive_i(r_p2a_q), .p2_build_i(build_q), .busy_o(tbl_busy),
-    .in_valid_i(co_v), .in_ready_o(co_r), .in_cost_i(co_c), .in_cl_i(co_cl), .in_cr_i(co_cr),
-    .in_grey_i(co_g), .in_flags_i(co_f),
-    .out_valid_o(ag_v), .out_ready_i(ag_r), .out_s_o(ag_s), .out_x_o(ag_x), .out_y_o(ag_y),
-    .out_flags_o(ag_f)
+    .in_valid_i(cb_v), .in_ready_o(cb_r), .in_cost_i(cb_c), .in_cl_i(cb_cl), .in_cr_i(cb_cr),
+    .in_grey_i(cb_g), .in_flags_i(cb_f),
+    .out_valid_o(ab_v), .out_ready_i(ab_r), .out_s_o(ab_s), .out_x_o(ab_x), .out_y_o(ab_y),
+    .out_flags_o(ab_f)
   );
   logic unused_ag_y;
   assign unused_ag_y = ^ag_y;

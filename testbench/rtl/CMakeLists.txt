@@ -105,4 +105,10 @@ csgm_rtl_test_cfg(test_aggregate_rtl_t_fwdq csgm_aggregate t_fwdq TFwdq test_agg
 csgm_rtl_test_cfg(test_pipeline_rtl_t_fwdq csgm_top t_fwdq TFwdq test_pipeline.cpp)
 # both: the wavefront's backward passes carry the expanded forward sums
 csgm_rtl_test_cfg(test_aggregate_rtl_t_k4q csgm_aggregate t_k4q TK4q test_aggregate.cpp)
+# lane folding (lanes < max_disp, docs/rtl.md "Lane folding"): t_l4 (4 lanes, 4 beats per pixel)
+# and t_l8q (8 lanes and the lossy forward sums): the aggregate and whole-core suites
+csgm_rtl_test_cfg(test_aggregate_rtl_t_l4 csgm_aggregate t_l4 TL4 test_aggregate.cpp)
+csgm_rtl_test_cfg(test_pipeline_rtl_t_l4 csgm_top t_l4 TL4 test_pipeline.cpp)
+csgm_rtl_test_cfg(test_aggregate_rtl_t_l8q csgm_aggregate t_l8q TL8q test_aggregate.cpp)
+csgm_rtl_test_cfg(test_pipeline_rtl_t_l8q csgm_top t_l8q TL8q test_pipeline.cpp)
 endif()

@@ -27,14 +27,16 @@ using Cfg = csgm::params::Small;
 using Top = Vcsgm_aggregate_small;
 #endif
 using namespace csgm::rtl;
+// lane folding (t_l4, t_l8q): each pixel is LG beats of NL lanes in and out (docs/rtl.md)
+constexpr int NL = Cfg::Lanes, LG = Cfg::LaneGroups;
 
 struct InBeat {
-  int c[Cfg::MaxDisp] = {};
+  int c[NL] = {};  // the beat's lanes of C
   uint64_t cl = 0, cr = 0;  // the census words (the stripe buffer keeps them instead of C)
   int grey = 0, flags = 0;
 };
 struct OutBeat {
-  int s[Cfg::MaxDisp] = {};
+  int s[NL] = {};
   int x = 0, y = 0, flags = 0;
 };
 
@@ -47,7 +49,7 @@ Bench make_bench(uint64_t seed, const Stalls& st) {
   return Bench(
       [](Top& t, bool v, const InBeat& b) {
         t.in_valid_i = v;
-        for (int d = 0; d < Cfg::MaxDisp; ++d) set_bits(t.in_cost_i, d * Cfg::CostW, Cfg::CostW, b.c[d]);
+        for (int d = 0; d < NL; ++d) set_bits(t.in_cost_i, d * Cfg::CostW, Cfg::CostW, b.c[d]);
         t.in_cl_i = b.cl;
         t.in_cr_i = b.cr;
         t.in_grey_i = b.grey;
@@ -55,7 +57,7 @@ Bench make_bench(uint64_t seed, const Stalls& st) {
       },
       [](Top& t) { return t.in_ready_o != 0; }, [](Top& t, bool r) { t.out_ready_i = r; },
       [](Top& t, OutBeat& b) {
-        for (int d = 0; d < Cfg::MaxDisp; ++d)
+        for (int d = 0; d < NL; ++d)
           b.s[d] = static_cast<int>(get_bits(t.out_s_o, d * Cfg::AggCostW, Cfg::AggCostW));
         b.x = t.out_x_o;
         b.y = t.out_y_o;
@@ -81,25 +83,33 @@ void load_cfg(Bench& tb, const csgm::Runtime& rt) {
 void push_frame(Bench& tb, const ModelFrame<Cfg>& m) {
   const int w = m.rt.width, h = m.rt.height;
   for (int i = 0; i < w * h; ++i) {
-    InBeat b;
-    for (int d = 0; d < Cfg::MaxDisp; ++d) b.c[d] = m.cost[i].c[d];
-    b.cl = m.cost[i].cl;
-    b.cr = m.cost[i].cr;
-    b.grey = m.cost[i].grey;
-    b.flags = raster_flags(i, w, h);
-    tb.src.push(b);
+    for (int g = 0; g < LG; ++g) {
+      InBeat b;
+      for (int d = 0; d < NL; ++d) b.c[d] = m.cost[i].c[g * NL + d];
+      b.cl = m.cost[i].cl;
+      b.cr = m.cost[i].cr;
+      b.grey = m.cost[i].grey;
+      b.flags = raster_flags(i, w, h);
+      tb.src.push(b);
+    }
   }
 }
 
 void compare(Scoreboard& sb, const ModelFrame<Cfg>& m, const std::vector<OutBeat>& got, size_t& k) {
   const int w = m.rt.width, h = m.rt.height;
-  for (size_t i = 0; i < m.agg.size() && k < got.size(); ++i, ++k) {
+  // k counts pixels; pixel k is beats k LG .. k LG + LG - 1
+  for (size_t i = 0; i < m.agg.size() && (k + 1) * LG <= got.size(); ++i, ++k) {
     const auto& e = m.agg[i];
-    const OutBeat& g = got[k];
-    sb.check("x", e.x, g.x, e.x, e.y);
-    sb.check("y", e.y, g.y, e.x, e.y);
-    for (int d = 0; d < m.rt.num_disp; ++d) sb.check("S", e.s[d], g.s[d], e.x, e.y, d);
-    sb.check("flags", backward_flags(e.x, e.y, w, h, Cfg::StripeRows), g.flags, e.x, e.y);
+    for (int gi = 0; gi < LG; ++gi) {
+      const OutBeat& g = got[k * LG + gi];
+      sb.check("x", e.x, g.x, e.x, e.y);
+      sb.check("y", e.y, g.y, e.x, e.y);
+      for (int l = 0; l < NL; ++l) {
+        const int d = gi * NL + l;
+        if (d < m.rt.num_disp) sb.check("S", e.s[d], g.s[l], e.x, e.y, d);
+      }
+      sb.check("flags", backward_flags(e.x, e.y, w, h, Cfg::StripeRows), g.flags, e.x, e.y);
+    }
   }
 }
 
@@ -126,12 +136,12 @@ TEST_P(AggregateRtl, MatchesModel) {
   load_cfg(tb, rt);
   push_frame(tb, frames[0]);
   push_frame(tb, frames[1]);
-  const size_t n01 = frames[0].agg.size() + frames[1].agg.size();
+  const size_t n01 = (frames[0].agg.size() + frames[1].agg.size()) * LG;
   ASSERT_TRUE(tb.run_to(n01)) << "timeout: " << tb.sink.received.size() << " of " << n01;
   for (int i = 0; i < 20; ++i) tb.drv.tick();
   load_cfg(tb, rt2);
   push_frame(tb, frames[2]);
-  const size_t n = n01 + frames[2].agg.size();
+  const size_t n = n01 + frames[2].agg.size() * LG;
   ASSERT_TRUE(tb.run_to(n)) << "timeout: " << tb.sink.received.size() << " of " << n;
   for (int i = 0; i < 50; ++i) tb.drv.tick();
 
@@ -158,7 +168,7 @@ TEST(AggregateRtlTiming, OnePixelPerClock) {
   push_frame(tb, m);
   push_frame(tb, m);
   const uint64_t c0 = tb.drv.cycles();
-  ASSERT_TRUE(tb.run_to(2 * m.agg.size()));
+  ASSERT_TRUE(tb.run_to(2 * m.agg.size() * LG));
   const uint64_t cycles = tb.drv.cycles() - c0;
   // the K-row wavefront (RowsInterleave = K > 1) adds the latency of its four buffers (each of 2K
   // rows, both sections), below K rows each, and every pass its ragged end: RowsSkew (K - 1) K
@@ -171,7 +181,8 @@ TEST(AggregateRtlTiming, OnePixelPerClock) {
   std::cout << "[ timing   ] two frames " << cycles << " cycles, input held " << tb.src.stall_cycles()
             << " cycles (K = " << K << ")" << std::endl;
   EXPECT_LE(tb.src.stall_cycles(), tails) << "input held";
-  EXPECT_LE(cycles, static_cast<uint64_t>(rt.width) * (2 * rt.height + Cfg::StripeRows + wave_rows) + 10 + tails);
+  // lane folding: LG cycles per pixel, in and out
+  EXPECT_LE(cycles, static_cast<uint64_t>(LG) * rt.width * (2 * rt.height + Cfg::StripeRows + wave_rows) + 10 + tails);
   Scoreboard sb("aggregate", seed);
   size_t k = 0;
   compare(sb, m, tb.sink.received, k);

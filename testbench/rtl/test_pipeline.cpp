@@ -256,9 +256,12 @@ TEST(PipelineRtlTiming, OnePixelPerClock) {
             << static_cast<double>(latency) / w << " rows)" << std::endl;
   // the input is held only while the census flushes a frame (Ry rows + Rx beats): the stripe
   // buffer, the reorder buffer and the fill's row buffers take the next frame while they drain
+  // (lane folding, LaneGroups = F > 1: one pixel every F cycles, the input held F - 1 of them)
   const int ry = (Cfg::CensusH - 1) / 2, rx = (Cfg::CensusW - 1) / 2;
-  EXPECT_LE(period, static_cast<double>(w) * (h + ry) + rx + 4);
-  EXPECT_LE(r.src.stall_cycles(), static_cast<uint64_t>((n - 1) * (w * ry + rx + 4)));
+  constexpr int F = Cfg::LaneGroups;
+  EXPECT_LE(period, static_cast<double>(F) * (static_cast<double>(w) * (h + ry) + rx + 4));
+  EXPECT_LE(r.src.stall_cycles(), static_cast<uint64_t>(F) * (n - 1) * (w * ry + rx + 4) +
+                                      static_cast<uint64_t>(F - 1) * n * w * h);
 }
 
 /// min_disp (docs/fixed_point.md s3a): frames back to back at the limits, +-1, 0 and +-D, odd widths

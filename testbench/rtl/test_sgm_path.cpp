@@ -43,6 +43,9 @@ void check_step(Top& t, const Step& s, Scoreboard& sb, int index) {
     set_bits(t.prev_i, d * PW, PW, static_cast<uint64_t>(s.prev.l[d + 1]));
   }
   t.prev_min_i = static_cast<uint16_t>(s.prev.min);
+  t.lane_base_i = 0;  // the unit of every lane (lane folding: csgm_aggregate's suites of t_l4, t_l8q)
+  t.nb_lo_i = 0;
+  t.nb_hi_i = 0;
   t.valid_i = s.valid;
   t.p1_i = s.p1;
   t.p2e_i = s.p2e;
