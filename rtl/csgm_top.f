@@ -22,6 +22,8 @@ csgm_interleave_out.sv
 csgm_interleave_paths.sv
 csgm_aggregate.sv
 csgm_wta.sv
+csgm_wta_word.sv
+csgm_wta_fold.sv
 csgm_lr_check.sv
 csgm_reorder.sv
 csgm_fill.sv

@@ -7,12 +7,10 @@
 //   argmin tree (csgm_argmin, TreeLevels comparator levels per stage)
 //   mask and neighbours: the lanes |d - d*| >= 2, S(d* - 1), S(d* + 1)
 //   second-best tree (csgm_argmin)
-//   E1: S2 - S*, S(d*-1) + S(d*+1), |S(d*-1) - S(d*+1)|, partial sums of 100 S* and (100 - U) S2
-//   E2: 255 (S2 - S*), den = a + b - 2c, 16 |a - b|, 100 S* and (100 - U) S2
-//   confidence division (8 quotient bits over DivStages stages) from E2; E3: 16 |a - b| + den and
-//   the uniqueness compare, subpixel division (4 bits over DivStages - 1 stages) from E3, so both
-//   end together
-//   output register: the word.
+//   the word pipeline (csgm_wta_word, shared with csgm_wta_fold): E1: S2 - S*, S(d*-1) + S(d*+1),
+//   |S(d*-1) - S(d*+1)|, partial sums of 100 S* and (100 - U) S2; E2: 255 (S2 - S*), den, 16 |a - b|,
+//   100 S* and (100 - U) S2; the confidence division (DivStages stages) with E3 and the subpixel
+//   division beside it; the output register: the word.
 // Latency: 1 + 2 TreeStages + 1 + 2 + DivStages + 1 cycles (TreeStages = ceil(log2 D / TreeLevels)).
 // S and the position wait in shift-register delay lines (csgm_delay).
 module csgm_wta #(
@@ -49,8 +47,6 @@ module csgm_wta #(
   localparam int Levels     = (MaxDisp > 1) ? $clog2(MaxDisp) : 0;
   localparam int TreeStages = (Levels + TreeLevels - 1) / TreeLevels;
   localparam int Np2        = 1 << DispIdxW;   // lanes addressable by an index
-  localparam int CN = A + 8;   // confidence dividend 255 (S2 - S*)
-  localparam int SN = A + 6;   // subpixel dividend and divisor
 
   logic ce;
   assign ce         = !out_valid_o || out_ready_i;
@@ -166,138 +162,14 @@ module csgm_wta #(
   logic [PW-1:0]       pb;
   assign {best, bd, nba, nbb, has_nb_b, pb} = vb_pay;
 
-  // ---- E1 ------------------------------------------------------------------------------------
-  logic                v1_q, nb1_q, sec_ok1_q, a_gt_b1_q;
-  logic [A-1:0]        gap1_q, best1_q, sec1_q, diff1_q;
-  logic [A:0]          sab1_q;
-  logic [A+7:0]        lhs1_q, lhs1b_q, rhs01_q, rhs23_q, rhs45_q, rhs6_q;
-  logic [DispIdxW-1:0] bd1_q;
-  logic [PW-1:0]       p1_q;
-  always_ff @(posedge clk_i) begin
-    if (!rst_ni) v1_q <= 1'b0;
-    else if (ce) v1_q <= vb_v;
-  end
-  always_ff @(posedge clk_i) begin
-    if (ce && vb_v) begin
-      gap1_q    <= sec - best;
-      best1_q   <= best;
-      sec1_q    <= sec;
-      sec_ok1_q <= sec_ok;
-      sab1_q    <= (A+1)'(nba) + (A+1)'(nbb);
-      a_gt_b1_q <= nba > nbb;
-      diff1_q   <= (nba > nbb) ? nba - nbb : nbb - nba;
-      // 100 S* and (100 - U) S2 as shift-and-add (a DSP's input-to-output time is above the
-      // stage target on the xc7 model): partial sums here, the totals in E2, the compare in E3
-      lhs1_q    <= ((A+8)'(best) << 6) + ((A+8)'(best) << 5);
-      lhs1b_q   <= (A+8)'(best) << 2;
-      rhs01_q   <= (keep_q[0] ? (A+8)'(sec) : '0) + (keep_q[1] ? (A+8)'(sec) << 1 : '0);
-      rhs23_q   <= (keep_q[2] ? (A+8)'(sec) << 2 : '0) + (keep_q[3] ? (A+8)'(sec) << 3 : '0);
-      rhs45_q   <= (keep_q[4] ? (A+8)'(sec) << 4 : '0) + (keep_q[5] ? (A+8)'(sec) << 5 : '0);
-      rhs6_q    <= keep_q[6] ? (A+8)'(sec) << 6 : '0;
-      nb1_q     <= has_nb_b;
-      bd1_q     <= bd;
-      p1_q      <= pb;
-    end
-  end
-
-  // ---- E2 ------------------------------------------------------------------------------------
-  logic                v2_q, nb2_q, sec_ok2_q, sec_zero2_q, a_gt_b2_q;
-  logic [A+7:0]        lhs2_q, rhs2_q;
-  logic [CN-1:0]       cnum2_q;
-  logic [A-1:0]        sec2_q;
-  logic [SN-1:0]       den2_q, d16_2_q;
-  logic [DispIdxW-1:0] bd2_q;
-  logic [PW-1:0]       p2_q;
-  always_ff @(posedge clk_i) begin
-    if (!rst_ni) v2_q <= 1'b0;
-    else if (ce) v2_q <= v1_q;
-  end
-  always_ff @(posedge clk_i) begin
-    if (ce && v1_q) begin
-      cnum2_q     <= (CN'(gap1_q) << 8) - CN'(gap1_q);               // 255 (S2 - S*)
-      sec2_q      <= sec1_q;
-      sec_ok2_q   <= sec_ok1_q;
-      sec_zero2_q <= sec1_q == '0;
-      den2_q      <= SN'(sab1_q) - (SN'(best1_q) << 1);                 // a + b - 2c
-      d16_2_q     <= SN'(diff1_q) << 4;
-      a_gt_b2_q   <= a_gt_b1_q;
-      lhs2_q      <= lhs1_q + lhs1b_q;
-      rhs2_q      <= (rhs01_q + rhs23_q) + (rhs45_q + rhs6_q);
-      nb2_q       <= nb1_q;
-      bd2_q       <= bd1_q;
-      p2_q        <= p1_q;
-    end
-  end
-
-  // confidence: (255 * (S2 - S*)) / S2, quotient 0..255
-  localparam int CPW = 2 + DispIdxW + 1 + 1 + PW;
-  logic                vc_v;
-  logic [7:0]          cq;
-  logic [CPW-1:0]      vc_pay;
-  csgm_divider #(.NumW(CN), .DenW(A), .QuotW(8), .Shift(0), .Stages(DivStages), .PayW(CPW)) u_conf (
-    .clk_i, .rst_ni, .ce_i(ce), .valid_i(v2_q), .num_i(cnum2_q), .den_i(sec2_q),
-    .pay_i({sec_ok2_q, sec_zero2_q, bd2_q, nb2_q, subpixel_i, p2_q}),
-    .valid_o(vc_v), .quot_o(cq), .pay_o(vc_pay)
+  // ---- E1, E2, the divisions and the output register (csgm_wta_word) ------------------------
+  csgm_wta_word #(.AggCostW(A), .DispIdxW(DispIdxW), .DivStages(DivStages), .PayW(PW)) u_word (
+    .clk_i, .rst_ni, .ce_i(ce), .keep_i(keep_q), .uniqueness_i, .subpixel_i,
+    .valid_i(vb_v), .best_i(best), .sec_i(sec), .sec_ok_i(sec_ok), .bd_i(bd), .nba_i(nba), .nbb_i(nbb),
+    .has_nb_i(has_nb_b), .pay_i(pb),
+    .valid_o(out_valid_o), .word_o(out_word_o), .dint_o(out_dint_o), .conf_o(out_conf_o),
+    .pay_o({out_x_o, out_flags_o})
   );
-
-  // ---- E3 and the subpixel division: q = (16 |a - b| + den) / (2 den), 0..8 ------------------
-  logic          v3_q, den_nz3_q, a_gt_b3_q, unique3_q;
-  logic [SN-1:0] snum3_q, den3_q;
-  always_ff @(posedge clk_i) begin
-    if (!rst_ni) v3_q <= 1'b0;
-    else if (ce) v3_q <= v2_q;
-  end
-  always_ff @(posedge clk_i) begin
-    if (ce && v2_q) begin
-      snum3_q   <= d16_2_q + den2_q;
-      den3_q    <= den2_q;
-      den_nz3_q <= den2_q != '0;
-      a_gt_b3_q <= a_gt_b2_q;
-      // uniqueness: invalid iff S2 exists and 100 S* > (100 - U) S2
-      unique3_q <= uniqueness_i == '0 || !sec_ok2_q || lhs2_q <= rhs2_q;
-    end
-  end
-  logic       vs_v;
-  logic [3:0] sq;
-  logic [2:0] vs_pay;
-  csgm_divider #(.NumW(SN), .DenW(SN), .QuotW(4), .Shift(1), .Stages(DivStages - 1), .PayW(3)) u_sub (
-    .clk_i, .rst_ni, .ce_i(ce), .valid_i(v3_q), .num_i(snum3_q), .den_i(den3_q),
-    .pay_i({den_nz3_q, a_gt_b3_q, unique3_q}), .valid_o(vs_v), .quot_o(sq), .pay_o(vs_pay)
-  );
-  logic unused_vs;
-  assign unused_vs = vs_v;   // the same beat as vc_v
-
-  // ---- the word and the output register ------------------------------------------------------
-  logic                c_sec_ok, c_sec_zero, c_nb, c_subpixel, s_den_nz, s_a_gt_b, s_unique;
-  logic [DispIdxW-1:0] c_bd;
-  logic [PW-1:0]       c_p;
-  assign {c_sec_ok, c_sec_zero, c_bd, c_nb, c_subpixel, c_p} = vc_pay;
-  assign {s_den_nz, s_a_gt_b, s_unique} = vs_pay;
-  logic [csgm_pkg::DispWordW-1:0] word;
-  logic [7:0]  conf;
-  always_comb begin
-    word = {{(16-DispIdxW-4){1'b0}}, c_bd, 4'd0};
-    if (c_subpixel && c_nb && s_den_nz) begin
-      word = s_a_gt_b ? word + 16'(sq) : word - 16'(sq);
-    end
-    if (!s_unique) word = csgm_pkg::DispWordInvalid;
-    conf = !c_sec_ok ? 8'd255 : (c_sec_zero ? 8'd0 : cq);
-  end
-
-  logic out_valid_q;
-  always_ff @(posedge clk_i) begin
-    if (!rst_ni) out_valid_q <= 1'b0;
-    else if (ce) out_valid_q <= vc_v;
-  end
-  always_ff @(posedge clk_i) begin
-    if (ce && vc_v) begin
-      out_word_o  <= word;
-      out_dint_o  <= c_bd;
-      out_conf_o  <= conf;
-      {out_x_o, out_flags_o} <= c_p;
-    end
-  end
-  assign out_valid_o = out_valid_q;
   // S from the mask stage to the output: the second tree, E1, E2, the division, the output register
   csgm_delay #(.Width(SW), .Depth(TreeStages + 2 + DivStages + 1)) u_s (
     .clk_i, .ce_i(ce), .d_i(sm_q), .q_o(out_s_o)
