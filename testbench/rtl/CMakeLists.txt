@@ -112,3 +112,31 @@ csgm_rtl_test_cfg(test_pipeline_rtl_t_l4 csgm_top t_l4 TL4 test_pipeline.cpp)
 csgm_rtl_test_cfg(test_aggregate_rtl_t_l8q csgm_aggregate t_l8q TL8q test_aggregate.cpp)
 csgm_rtl_test_cfg(test_pipeline_rtl_t_l8q csgm_top t_l8q TL8q test_pipeline.cpp)
 endif()
+
+# lane folding (issue 14): csgm_wta_fold, the winner-takes-all stage over a beat stream, on the
+# folded test configurations t_l4 (F = 4) and t_l8q (F = 2) and on small (F = 1: csgm_wta's
+# words), test names prefixed with the configuration; lint (Verilator -Wall), Yosys and Icarus
+# with csgm_wta_fold as the top (RtlLint.* etc. elaborate csgm_top, which does not use it yet)
+if(CSGM_RTL_VARIANT_SUITES)
+  csgm_rtl_test_cfg(test_wta_fold_rtl_t_l4 csgm_wta_fold t_l4 TL4 test_wta_fold.cpp)
+  csgm_rtl_test_cfg(test_wta_fold_rtl_t_l8q csgm_wta_fold t_l8q TL8q test_wta_fold.cpp)
+  csgm_rtl_test_cfg(test_wta_fold_rtl_small csgm_wta_fold small Small test_wta_fold.cpp)
+endif()
+foreach(_cfg t_l4 t_l8q small)
+  add_test(NAME RtlLintWtaFold.${_cfg}
+           COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module csgm_wta_fold
+                   ${CSGM_RTL_WAIVERS} ${CSGM_GEN_DIR}/${_cfg}/csgm_params_pkg.sv -F ${CSGM_RTL_DIR}/csgm_top.f)
+  set_tests_properties(RtlLintWtaFold.${_cfg} PROPERTIES LABELS rtl TIMEOUT 300)
+  if(CSGM_YOSYS)
+    string(REPLACE ";" " " _srcs "${CSGM_GEN_DIR}/${_cfg}/csgm_params_pkg.sv;${CSGM_RTL_SOURCES}")
+    add_test(NAME RtlYosysWtaFold.${_cfg}
+             COMMAND ${CSGM_YOSYS} -q -p "read_verilog -sv ${_srcs}; hierarchy -check -top csgm_wta_fold; proc; check -assert")
+    set_tests_properties(RtlYosysWtaFold.${_cfg} PROPERTIES LABELS rtl TIMEOUT 600)
+  endif()
+  if(CSGM_IVERILOG)
+    add_test(NAME RtlIcarusWtaFold.${_cfg}
+             COMMAND ${CSGM_IVERILOG} -g2012 -o ${CMAKE_CURRENT_BINARY_DIR}/icarus_wta_fold_${_cfg}.vvp
+                     -s csgm_wta_fold ${CSGM_GEN_DIR}/${_cfg}/csgm_params_pkg.sv ${CSGM_RTL_SOURCES})
+    set_tests_properties(RtlIcarusWtaFold.${_cfg} PROPERTIES LABELS rtl TIMEOUT 600)
+  endif()
+endforeach()
