@@ -5,7 +5,7 @@
 // in_s_i[i*AggCostW +: AggCostW]; in_x_i, in_flags_i repeated on every beat).  The output is a
 // beat stream too: F beats per pixel, beat g carrying the pixel's S lanes of beat g (in order) and
 // the pixel's word, d*, confidence, x and flags, equal on every beat.  With F = 1 the outputs are
-// csgm_wta's (one cycle more latency).
+// csgm_wta's, 3 cycles later (the two running registers and the buffer read).
 //
 // Schedule (global stall: every register on ce, one beat per cycle sustained, no bubbles):
 //   pass 1, per beat as it arrives:
@@ -29,9 +29,11 @@
 //   output: S of pass 2 waits in a delay line (csgm_delay) so that beat 0 reaches the output
 //   register together with the pixel's word; beats 1..F-1 follow on the next cycles (the word
 //   registers hold until the next pixel's word, F or more cycles later).
-// Latency without stalls, beat 0 accepted to beat 0 out: 2F + 2 TSL + DivStages + 6 cycles
+// Latency without stalls, beat 0 accepted to beat 0 out: 2F + 2 TSL + DivStages + 6 cycles = beats
 // (TSL = ceil(log2 L / TreeLevels)): F - 1 cycles for the rest of the pixel to arrive, 1 + TSL + 1
-// of pass 1, 1 + 1 + TSL + 1 of pass 2 to beat F-1 (F - 1 more), 3 + DivStages of the word.
+// of pass 1, 1 + 1 + TSL + 1 of pass 2 to beat F-1 (F - 1 more), 3 + DivStages of the word
+// (t_l4: 26, t_l8q: 24, small: 24; csgm_wta: 2 log2 D + 13).  Storage: the F-slot buffer
+// (D lanes + D active bits) and a delay line of L lanes x (F + TSL + DivStages + 3) stages.
 module csgm_wta_fold #(
   parameter int MaxDisp    = csgm_params_pkg::MaxDisp,
   parameter int Lanes      = csgm_params_pkg::Lanes,
