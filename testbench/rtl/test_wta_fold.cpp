@@ -13,6 +13,7 @@
 //     consecutive cycles (a pixel every F cycles), at the documented latency.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -177,6 +178,7 @@ std::vector<Pixel> make_vectors(std::mt19937_64& rng, const csgm::Runtime& rt, i
   auto uni = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
   std::vector<Pixel> px;
   auto add = [&](Pixel p) {
+    for (int& v : p.s) v = std::clamp(v, 0, kSMax);  // a planted value may leave the S range
     p.x = static_cast<int>(px.size()) % Cfg::MaxWidth;
     p.y = static_cast<int>(px.size()) / Cfg::MaxWidth;
     p.flags = uni(0, 15);
