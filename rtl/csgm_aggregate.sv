@@ -237,9 +237,30 @@ module csgm_aggregate #(
       .vec_i(lr_q[PV-1:0]), .g_i(g0_q), .grp_o(p_lr), .lo_o(lo_lr), .hi_o(hi_lr));
     csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_t (
       .vec_i(t_r1_q[PV-1:0]), .g_i(g0_q), .grp_o(p_t), .lo_o(lo_t), .hi_o(hi_t));
+    // the LR minimum: folded (F > 1), decoupled from the vector step (csgm_path_min), so the loop
+    // through the register closes without the minimum tree; F = 1: from the path unit
+    logic [PathCostW-1:0] m_prev_lr;
+    if (F > 1) begin : g_lr_min
+      logic [PVL-1:0]       la_sel, la_prev;
+      logic [PathCostW-1:0] la_lo, la_hi;
+      csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_la (
+        .vec_i(lr_q[PV-1:0]), .g_i(gi_q), .grp_o(la_sel), .lo_o(la_lo), .hi_o(la_hi));
+      // beat 0 enters while L_LR(x - 1) is being completed: its group 0 is in the accumulator
+      assign la_prev = (gi_q == '0) ? v_lr[0 +: PVL] : la_sel;
+      csgm_path_min #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW),
+                      .Lanes(L), .GW(GW)) u_min_lr (
+        .clk_i, .la_en_i(in_fire), .la_g_i(gi_q), .la_cost_i(in_cost_i), .la_prev_i(la_prev),
+        .la_lo_i(la_lo), .la_hi_i(la_hi), .st_en_i(f0), .st_g_i(g0_q),
+        .st_c_top_i(c0_q[(L-1)*CostW +: CostW]), .st_hi_i(hi_lr), .st_valid_i(!sol0_q), .p1_i,
+        .p2e_i(p2e[PLR*PathCostW +: PathCostW]), .num_disp_i, .m_o(m_prev_lr));
+      logic [PathCostW-1:0] unused_lr_min;   // the path unit's own minimum is not needed
+      assign unused_lr_min = lr_q[PV +: PathCostW] ^ n_lr;
+    end else begin : g_lr_min_unit
+      assign m_prev_lr = lr_q[PV +: PathCostW];
+    end
     csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_lr (
       .clk_i, .ce_i(f0),
-      .cost_i(c0_q), .prev_i(p_lr), .prev_min_i(lr_q[PV +: PathCostW]),
+      .cost_i(c0_q), .prev_i(p_lr), .prev_min_i(m_prev_lr),
       .lane_base_i(base0), .nb_lo_i(lo_lr), .nb_hi_i(hi_lr), .valid_i(!sol0_q),
       .p1_i, .p2e_i(p2e[PLR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_lr), .min_o(m_lr));
     csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_t (

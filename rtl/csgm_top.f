@@ -13,6 +13,7 @@ csgm_cost.sv
 csgm_sgm_path.sv
 csgm_lane_sel.sv
 csgm_lane_acc.sv
+csgm_path_min.sv
 csgm_lanes_scatter.sv
 csgm_lanes_gather.sv
 csgm_p2_table.sv

@@ -111,6 +111,9 @@ csgm_rtl_test_cfg(test_aggregate_rtl_t_l4 csgm_aggregate t_l4 TL4 test_aggregate
 csgm_rtl_test_cfg(test_pipeline_rtl_t_l4 csgm_top t_l4 TL4 test_pipeline.cpp)
 csgm_rtl_test_cfg(test_aggregate_rtl_t_l8q csgm_aggregate t_l8q TL8q test_aggregate.cpp)
 csgm_rtl_test_cfg(test_pipeline_rtl_t_l8q csgm_top t_l8q TL8q test_pipeline.cpp)
+# the folded LR / RL minimum alone, on chains of random steps (csgm_path_min)
+csgm_rtl_test_cfg(test_path_min_rtl_t_l4 csgm_path_min t_l4 TL4 test_path_min.cpp)
+csgm_rtl_test_cfg(test_path_min_rtl_t_l8q csgm_path_min t_l8q TL8q test_path_min.cpp)
 endif()
 
 # lane folding (issue 14): csgm_wta_fold, the winner-takes-all stage over a beat stream, on the

@@ -1,0 +1,108 @@
+// The minimum of a folded LR / RL recurrence, decoupled from the vector step (docs/plan_rtl.md,
+// "The folded LR / RL loop"): with Ls(q, d) = min(L(q, d), L(q, d -+ 1) + P1) over the neighbours
+// that exist and are active, L(p, d) = C(p, d) + min(Ls(q, d) - m(q), P2e), and so exactly
+//   m(p) = min(U(p) - m(q), Cmin(p) + P2e),  U(p) = min_d (C(p, d) + Ls(q, d)),  Cmin(p) = min_d C(p, d)
+// over the active lanes (m(p) = Cmin(p) where q does not exist).  U needs no m: each beat's part
+// is formed as the beat enters the path stage (la_*, from its group of L(q), the neighbours across
+// the group's edges, and its costs), except the one candidate of group 0 across its upper edge,
+// which joins at the path stage (st_*: L(q, Lanes) is then in the state register).  The path stage
+// keeps the running minima and registers m(p) with the pixel's last beat; the loop through m is a
+// subtract and two minima.  Needs Groups >= 2 (group 0 of L(q) is complete when the next pixel's
+// first beat enters).  m_o: m of the last pixel completed, the next pixel's predecessor minimum.
+module csgm_path_min #(
+  parameter int MaxDisp    = csgm_params_pkg::MaxDisp,
+  parameter int CostW      = csgm_params_pkg::CostW,
+  parameter int PathCostW  = csgm_params_pkg::PathCostW,
+  parameter int DispCountW = csgm_params_pkg::DispCountW,
+  parameter int Lanes      = csgm_params_pkg::Lanes,
+  parameter int GW         = ($clog2(MaxDisp / Lanes) > 0) ? $clog2(MaxDisp / Lanes) : 1
+) (
+  input  logic                       clk_i,
+  input  logic                       la_en_i,     // a beat enters the path stage
+  input  logic [GW-1:0]              la_g_i,      // its index
+  input  logic [Lanes*CostW-1:0]     la_cost_i,   // its costs
+  input  logic [Lanes*PathCostW-1:0] la_prev_i,   // group la_g_i of L(q)
+  input  logic [PathCostW-1:0]       la_lo_i,     // L(q, g Lanes - 1), used for g >= 1
+  input  logic [PathCostW-1:0]       la_hi_i,     // L(q, g Lanes + Lanes), used for g >= 1
+  input  logic                       st_en_i,     // the path stage's beat is done
+  input  logic [GW-1:0]              st_g_i,      // its index
+  input  logic [CostW-1:0]           st_c_top_i,  // its C(p, Lanes - 1) (used for g = 0)
+  input  logic [PathCostW-1:0]       st_hi_i,     // L(q, Lanes) (used for g = 0)
+  input  logic                       st_valid_i,  // q exists
+  input  logic [PathCostW-1:0]       p1_i,
+  input  logic [PathCostW-1:0]       p2e_i,
+  input  logic [DispCountW-1:0]      num_disp_i,
+  output logic [PathCostW-1:0]       m_o
+);
+  localparam int F  = MaxDisp / Lanes;
+  localparam int W  = PathCostW + 2;
+  localparam int LV = $clog2(Lanes) > 0 ? $clog2(Lanes) : 1;
+  localparam int Np = 1 << LV;
+
+`ifndef SYNTHESIS
+`ifndef __ICARUS__
+  if (F < 2 || MaxDisp % Lanes != 0) begin : g_param_check
+    $error("csgm_path_min: Lanes must divide MaxDisp into at least two groups");
+  end
+`endif
+`endif
+
+  // ---- as the beat enters: its part of U (and of Cmin) ---------------------------------------
+  logic [W-1:0]     ut [1:2*Np-1];
+  logic [CostW-1:0] ct [1:2*Np-1];
+  logic [W-1:0]     cand, nb;
+  always_comb begin
+    cand = '0;
+    nb   = '0;
+    for (int i = 0; i < Np; i++) begin
+      ut[Np + i] = '1;
+      ct[Np + i] = '1;
+      if (i < Lanes && 32'(la_g_i) * Lanes + 32'(i) < 32'(num_disp_i)) begin
+        cand = W'(la_prev_i[(i % Lanes)*PathCostW +: PathCostW]);
+        nb   = (i >= 1) ? W'(la_prev_i[((i >= 1) ? i - 1 : 0)*PathCostW +: PathCostW]) : W'(la_lo_i);
+        if ((i >= 1 || la_g_i != '0) && nb + W'(p1_i) < cand) cand = nb + W'(p1_i);
+        nb   = (i + 1 < Lanes) ? W'(la_prev_i[((i + 1 < Lanes) ? i + 1 : 0)*PathCostW +: PathCostW]) : W'(la_hi_i);
+        if ((i + 1 < Lanes || la_g_i != '0) && 32'(la_g_i) * Lanes + 32'(i) + 1 < 32'(num_disp_i) &&
+            nb + W'(p1_i) < cand) cand = nb + W'(p1_i);
+        ut[Np + i] = W'(la_cost_i[(i % Lanes)*CostW +: CostW]) + cand;
+        ct[Np + i] = la_cost_i[(i % Lanes)*CostW +: CostW];
+      end
+    end
+    for (int i = Np - 1; i >= 1; i--) begin
+      ut[i] = (ut[2*i] < ut[2*i+1]) ? ut[2*i] : ut[2*i+1];
+      ct[i] = (ct[2*i] < ct[2*i+1]) ? ct[2*i] : ct[2*i+1];
+    end
+  end
+  logic [W-1:0]     u_q;
+  logic [CostW-1:0] cm_q;
+  always_ff @(posedge clk_i) begin
+    if (la_en_i) begin
+      u_q  <= ut[1];
+      cm_q <= ct[1];
+    end
+  end
+
+  // ---- at the path stage: the running minima and m(p) ----------------------------------------
+  logic [W-1:0]         e0, ub, u_d, ur_q, jump;
+  logic [CostW-1:0]     cm_d, cmr_q;
+  logic [PathCostW-1:0] m_q;
+  always_comb begin
+    e0   = (st_g_i == '0 && 32'(Lanes) < 32'(num_disp_i)) ? W'(st_c_top_i) + W'(st_hi_i) + W'(p1_i) : '1;
+    ub   = (e0 < u_q) ? e0 : u_q;
+    u_d  = (st_g_i == '0 || ub < ur_q) ? ub : ur_q;
+    cm_d = (st_g_i == '0 || cm_q < cmr_q) ? cm_q : cmr_q;
+    jump = W'(cm_d) + W'(p2e_i);
+  end
+  always_ff @(posedge clk_i) begin
+    if (st_en_i) begin
+      ur_q  <= u_d;
+      cmr_q <= cm_d;
+      if (32'(st_g_i) == F - 1) begin
+        if (!st_valid_i)            m_q <= PathCostW'(cm_d);
+        else if (u_d - W'(m_q) < jump) m_q <= PathCostW'(u_d - W'(m_q));
+        else                        m_q <= PathCostW'(jump);
+      end
+    end
+  end
+  assign m_o = m_q;
+endmodule
