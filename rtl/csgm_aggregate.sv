@@ -620,9 +620,29 @@ module csgm_aggregate #(
       .vec_i(rl_q[PV-1:0]), .g_i(gb0), .grp_o(p_rl), .lo_o(lo_rl), .hi_o(hi_rl));
     csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_b (
       .vec_i(b_r1_q[PV-1:0]), .g_i(gb0), .grp_o(p_b), .lo_o(lo_b), .hi_o(hi_b));
+    // the RL minimum: folded (F > 1), decoupled from the vector step as LR's (csgm_path_min); the
+    // beat's part of U is formed as it enters the C registers, from the C it is given there
+    logic [PathCostW-1:0] m_prev_rl;
+    if (F > 1) begin : g_rl_min
+      logic [PVL-1:0]       la_sel, la_prev;
+      logic [PathCostW-1:0] la_lo, la_hi;
+      csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_la (
+        .vec_i(rl_q[PV-1:0]), .g_i(gc_q), .grp_o(la_sel), .lo_o(la_lo), .hi_o(la_hi));
+      assign la_prev = (gc_q == '0) ? v_rl[0 +: PVL] : la_sel;
+      csgm_path_min #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW),
+                      .Lanes(L), .GW(GW)) u_min_rl (
+        .clk_i, .la_en_i(c_beat), .la_g_i(gc_q), .la_cost_i(cost_a), .la_prev_i(la_prev),
+        .la_lo_i(la_lo), .la_hi_i(la_hi), .st_en_i(b0), .st_g_i(gb0),
+        .st_c_top_i(cb[(L-1)*CostW +: CostW]), .st_hi_i(hi_rl), .st_valid_i(!sol_b), .p1_i,
+        .p2e_i(p2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .m_o(m_prev_rl));
+      logic [PathCostW-1:0] unused_rl_min;
+      assign unused_rl_min = rl_q[PV +: PathCostW] ^ n_rl;
+    end else begin : g_rl_min_unit
+      assign m_prev_rl = rl_q[PV +: PathCostW];
+    end
     csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_rl (
       .clk_i, .ce_i(b0),
-      .cost_i(cb), .prev_i(p_rl), .prev_min_i(rl_q[PV +: PathCostW]),
+      .cost_i(cb), .prev_i(p_rl), .prev_min_i(m_prev_rl),
       .lane_base_i(base_b), .nb_lo_i(lo_rl), .nb_hi_i(hi_rl), .valid_i(!sol_b),
       .p1_i, .p2e_i(p2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_rl), .min_o(m_rl));
     csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_b (
