@@ -49,17 +49,14 @@ module csgm_cost #(
     for (int d = 1; d < MaxDisp; d++) sr_d[d] = row_start ? in_cr_i : sr_q[d-1];
   end
 
-  function automatic logic [CostW-1:0] popcount(input logic [CensusBits-1:0] v);
-    popcount = '0;
-    for (int b = 0; b < CensusBits; b++) popcount = popcount + CostW'(v[b]);
-  endfunction
-
-  logic [MaxDisp*CostW-1:0] cost;
+  logic [MaxDisp*CensusBits-1:0] sr_v;
   always_comb begin
-    for (int d = 0; d < MaxDisp; d++) begin
-      cost[d*CostW +: CostW] = (32'(d) < 32'(num_disp_i)) ? popcount(in_cl_i ^ sr_d[d]) : '0;
-    end
+    for (int d = 0; d < MaxDisp; d++) sr_v[d*CensusBits +: CensusBits] = sr_d[d];
   end
+  logic [MaxDisp*CostW-1:0] cost;
+  csgm_cost_lanes #(.N(MaxDisp), .CensusBits(CensusBits), .CostW(CostW), .DispCountW(DispCountW)) u_lanes (
+    .base_i(DispCountW'(0)), .num_disp_i, .cl_i(in_cl_i), .cr_i(sr_v), .cost_o(cost)
+  );
 
   // one register per slot (generate: Verilator does not unroll long loops of array assignments)
   for (genvar d = 0; d < MaxDisp; d++) begin : g_sr

@@ -9,7 +9,9 @@ csgm_argmin.sv
 csgm_divider.sv
 csgm_census.sv
 csgm_disp_offset.sv
+csgm_cost_lanes.sv
 csgm_cost.sv
+csgm_cost_fold.sv
 csgm_sgm_path.sv
 csgm_lane_sel.sv
 csgm_lane_acc.sv
@@ -25,7 +27,9 @@ csgm_aggregate.sv
 csgm_wta.sv
 csgm_wta_word.sv
 csgm_wta_fold.sv
+csgm_lr_check_eval.sv
 csgm_lr_check.sv
+csgm_lr_check_fold.sv
 csgm_reorder.sv
 csgm_fill.sv
 csgm_median.sv
