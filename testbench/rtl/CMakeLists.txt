@@ -143,3 +143,36 @@ foreach(_cfg t_l4 t_l8q small)
     set_tests_properties(RtlIcarusWtaFold.${_cfg} PROPERTIES LABELS rtl TIMEOUT 600)
   endif()
 endforeach()
+
+# lane folding (issue 14): csgm_cost_fold and csgm_lr_check_fold against the model stages on the
+# folded test configurations t_l4 (Lanes 4, F = 4), t_l8q (Lanes 8, F = 2) and small (F = 1: a beat
+# is a pixel), test names prefixed with the configuration (t_l4.Small/CostFoldRtl...).  csgm_top
+# does not instantiate them (yet), so RtlLint/RtlYosys/RtlIcarus of csgm_top do not see them: they
+# are linted, read by Yosys and elaborated by Icarus as tops of their own here.
+foreach(_fold t_l4:TL4 t_l8q:TL8q small:Small)
+  string(REPLACE ":" ";" _fold ${_fold})
+  list(GET _fold 0 _cfg)
+  list(GET _fold 1 _camel)
+  if(CSGM_RTL_VARIANT_SUITES)
+    csgm_rtl_test_cfg(test_cost_fold_rtl_${_cfg} csgm_cost_fold ${_cfg} ${_camel} test_cost_fold.cpp)
+    csgm_rtl_test_cfg(test_lr_check_fold_rtl_${_cfg} csgm_lr_check_fold ${_cfg} ${_camel} test_lr_check_fold.cpp)
+  endif()
+  foreach(_top csgm_cost_fold csgm_lr_check_fold)
+    add_test(NAME RtlLintFold.${_top}.${_cfg}
+             COMMAND ${VERILATOR_BIN} --lint-only -Wall --top-module ${_top}
+                     ${CSGM_RTL_WAIVERS} ${CSGM_GEN_DIR}/${_cfg}/csgm_params_pkg.sv -F ${CSGM_RTL_DIR}/csgm_top.f)
+    set_tests_properties(RtlLintFold.${_top}.${_cfg} PROPERTIES LABELS rtl TIMEOUT 300)
+    string(REPLACE ";" " " _srcs "${CSGM_GEN_DIR}/${_cfg}/csgm_params_pkg.sv;${CSGM_RTL_SOURCES}")
+    if(CSGM_YOSYS)
+      add_test(NAME RtlYosysFold.${_top}.${_cfg}
+               COMMAND ${CSGM_YOSYS} -q -p "read_verilog -sv ${_srcs}; hierarchy -check -top ${_top}; proc; check -assert")
+      set_tests_properties(RtlYosysFold.${_top}.${_cfg} PROPERTIES LABELS rtl TIMEOUT 600)
+    endif()
+    if(CSGM_IVERILOG)
+      add_test(NAME RtlIcarusFold.${_top}.${_cfg}
+               COMMAND ${CSGM_IVERILOG} -g2012 -o ${CMAKE_CURRENT_BINARY_DIR}/icarus_${_top}_${_cfg}.vvp -s ${_top}
+                       ${CSGM_GEN_DIR}/${_cfg}/csgm_params_pkg.sv ${CSGM_RTL_SOURCES})
+      set_tests_properties(RtlIcarusFold.${_top}.${_cfg} PROPERTIES LABELS rtl TIMEOUT 600)
+    endif()
+  endforeach()
+endforeach()
