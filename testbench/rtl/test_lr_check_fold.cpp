@@ -6,7 +6,8 @@
 //   Synthetic:    random tokens with S from a narrow range (many ties in the right view), random d*
 //                 (x - d* < 0 near the left border), invalid words, garbage in lanes d >= num_disp,
 //                 num_disp below MaxDisp (also inside a lane group), lr_check on and off, random
-//                 tolerances; frames back to back, runtime values changed after a drain.
+//                 tolerances; frames back to back, runtime values changed after a drain; without
+//                 stalls one beat per cycle (the input waits only for the flush steps).
 // Built per configuration by csgm_rtl_test_cfg (testbench/rtl/CMakeLists.txt: t_l4, t_l8q and,
 // F = 1, small); test names prefixed with it.
 #include <gtest/gtest.h>
@@ -209,6 +210,11 @@ TEST_P(LrCheckFoldRtl, Synthetic) {
   EXPECT_TRUE(sb.ok()) << sb.first() << " (" << sb.mismatches() << " mismatches)";
   EXPECT_GT(invalidated, 0) << "the check never fired: a weak test";
   EXPECT_GT(kept, 0) << "the check never passed a word: a weak test";
+  if (st.idle == 0 && st.backpressure == 0) {
+    // one beat per cycle sustained: the input waits only for the MaxDisp-1 flush steps of a frame
+    // that another one follows back to back (frames 0, 2 and 5)
+    EXPECT_EQ(tb.src.stall_cycles(), static_cast<uint64_t>(3 * (D - 1)));
+  }
 }
 
 CSGM_STAGE_SUITE(LrCheckFoldRtl, kSizes);
