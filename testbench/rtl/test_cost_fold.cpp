@@ -181,7 +181,7 @@ TEST(CostFoldRtlRules, LeftBorderClampsRightColumn) {
   Bench tb = make_bench(seed, kBothStalls);
   tb.drv->num_disp_i = Cfg::MaxDisp;
   tb.drv.reset();
-  // two rows of 8: cl = 0, cr(0) = all ones, cr(x > 0) = 0  =>  C(x, d) = CensusBits iff x - d <= 0
+  // two rows of MaxDisp + 3: cl = 0, cr(0) = all ones, cr(x > 0) = 0  =>  C(x, d) = CensusBits iff x - d <= 0
   const int w = Cfg::MaxDisp + 3, h = 2;
   const uint64_t ones = Cfg::CensusBits >= 64 ? ~uint64_t{0} : (uint64_t{1} << Cfg::CensusBits) - 1;
   for (int i = 0; i < w * h; ++i) tb.src.push({0, i % w == 0 ? ones : 0, 0, raster_flags(i, w, h)});
