@@ -6,14 +6,17 @@
 // repeated on every beat.
 //
 // Schedule: the pixel on the input is not taken until its last beat is.  A beat counter g
-// (mod F, from reset) advances on every output-register load; in_ready_o = ce && g == F-1, so
+// (mod F, from reset) advances on every load of stage 1; in_ready_o = ce && g == F-1, so
 // the input handshake happens with the load of the last beat and the next pixel's beat 0 follows
 // in the next cycle: one beat per cycle sustained, a pixel every F cycles, no bubbles.  Beats
 // 0 .. F-2 read the pixel while it is held on the input (valid/ready: data stable while valid and
 // not ready; an assertion checks it).  The right census window is csgm_cost's, MaxDisp words
 // shifted once per pixel (on the last beat); beat g selects its Lanes words (an F:1 multiplexer
-// per lane) and computes Lanes popcounts (csgm_cost_lanes, shared with csgm_cost).
-// Latency: one register stage (beat g of a pixel is on the output the cycle after it is loaded).
+// per lane) into a register (stage 1), and the next stage computes Lanes popcounts
+// (csgm_cost_lanes, shared with csgm_cost) into the output register (stage 2), so the selection
+// does not lengthen the popcount path (docs/rtl.md: 3,452 ps on the xc7 model, csgm_cost 4,182).
+// One global stall (ce) for both stages.  Latency: two register stages (two clock edges from the
+// input to the output without stalls; csgm_cost has one).
 module csgm_cost_fold #(
   parameter int MaxDisp    = csgm_params_pkg::MaxDisp,
   parameter int Lanes      = csgm_params_pkg::Lanes,
@@ -51,7 +54,7 @@ module csgm_cost_fold #(
   logic ce, fire, last;
   logic [GW-1:0] g_q;
   assign ce         = !out_valid_o || out_ready_i;
-  assign fire       = in_valid_i && ce;                  // a beat is loaded into the output register
+  assign fire       = in_valid_i && ce;                  // a beat is loaded into stage 1
   assign last       = g_q == GW'(F - 1);
   assign in_ready_o = ce && last;                        // the pixel is taken with its last beat
 
@@ -75,11 +78,10 @@ module csgm_cost_fold #(
     end
   end
 
-  // the beat's Lanes words: lane i is slot g*Lanes + i
-  logic [DispCountW-1:0]       base;
+  // stage 1: the beat's Lanes words (lane i is slot g*Lanes + i) and the pixel's fields, registered,
+  // so the selection does not add to the popcount path
   logic [Lanes*CensusBits-1:0] cr_sel;
   always_comb begin
-    base = DispCountW'(32'(g_q) * Lanes);
     for (int i = 0; i < Lanes; i++) begin
       cr_sel[i*CensusBits +: CensusBits] = sr_d[i];
       for (int g = 1; g < F; g++) begin
@@ -87,24 +89,45 @@ module csgm_cost_fold #(
       end
     end
   end
-  logic [Lanes*CostW-1:0] cost;
-  csgm_cost_lanes #(.N(Lanes), .CensusBits(CensusBits), .CostW(CostW), .DispCountW(DispCountW)) u_lanes (
-    .base_i(base), .num_disp_i, .cl_i(in_cl_i), .cr_i(cr_sel), .cost_o(cost)
-  );
-
+  logic                        s1_valid_q;
+  logic [Lanes*CensusBits-1:0] s1_sel_q;
+  logic [DispCountW-1:0]       s1_base_q;
+  logic [CensusBits-1:0]       s1_cl_q, s1_cr_q;
+  logic [7:0]                  s1_grey_q;
+  logic [csgm_pkg::FlagsW-1:0] s1_flags_q;
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) s1_valid_q <= 1'b0;
+    else if (ce) s1_valid_q <= in_valid_i;
+  end
   always_ff @(posedge clk_i) begin
     if (fire) begin
+      s1_sel_q   <= cr_sel;
+      s1_base_q  <= DispCountW'(32'(g_q) * Lanes);
+      s1_cl_q    <= in_cl_i;
+      s1_cr_q    <= in_cr_i;
+      s1_grey_q  <= in_grey_i;
+      s1_flags_q <= in_flags_i;
+    end
+  end
+
+  // stage 2: Lanes popcounts
+  logic [Lanes*CostW-1:0] cost;
+  csgm_cost_lanes #(.N(Lanes), .CensusBits(CensusBits), .CostW(CostW), .DispCountW(DispCountW)) u_lanes (
+    .base_i(s1_base_q), .num_disp_i, .cl_i(s1_cl_q), .cr_i(s1_sel_q), .cost_o(cost)
+  );
+  always_ff @(posedge clk_i) begin
+    if (ce && s1_valid_q) begin
       out_cost_o  <= cost;
-      out_cl_o    <= in_cl_i;
-      out_cr_o    <= in_cr_i;
-      out_grey_o  <= in_grey_i;
-      out_flags_o <= in_flags_i;
+      out_cl_o    <= s1_cl_q;
+      out_cr_o    <= s1_cr_q;
+      out_grey_o  <= s1_grey_q;
+      out_flags_o <= s1_flags_q;
     end
   end
   logic out_valid_q;
   always_ff @(posedge clk_i) begin
     if (!rst_ni) out_valid_q <= 1'b0;
-    else if (ce) out_valid_q <= in_valid_i;
+    else if (ce) out_valid_q <= s1_valid_q;
   end
   assign out_valid_o = out_valid_q;
 
