@@ -16,8 +16,6 @@ csgm_sgm_path.sv
 csgm_lane_sel.sv
 csgm_lane_acc.sv
 csgm_path_min.sv
-csgm_lanes_scatter.sv
-csgm_lanes_gather.sv
 csgm_p2_table.sv
 csgm_stripe_rev.sv
 csgm_interleave.sv

@@ -299,89 +299,90 @@ module csgm_top #(
     .out_flags_o(sh_f)
   );
 
+  // lane folding (LaneGroups = F > 1, docs/rtl.md "Lane folding"): the cost, aggregate, WTA and LR
+  // stages compute Lanes disparities per cycle, a pixel as F beats (csgm_cost_fold ..
+  // csgm_lr_check_fold); F = 1: every disparity in one cycle
+  localparam int Lanes      = csgm_params_pkg::Lanes;
+  localparam int LaneGroups = csgm_params_pkg::LaneGroups;
   logic                     co_v, co_r;
-  logic [MaxDisp*CostW-1:0] co_c;
+  logic [Lanes*CostW-1:0]   co_c;
   logic [CensusBits-1:0]    co_cl, co_cr;
   logic [7:0]               co_g;
   logic [FlagsW-1:0]        co_f;
-  csgm_cost u_cost (
-    .clk_i, .rst_ni, .num_disp_i(r_nd_q),
-    .in_valid_i(sh_v), .in_ready_o(sh_r), .in_cl_i(sh_cl), .in_cr_i(sh_cr), .in_grey_i(sh_g),
-    .in_flags_i(sh_f),
-    .out_valid_o(co_v), .out_ready_i(co_r), .out_cost_o(co_c), .out_cl_o(co_cl), .out_cr_o(co_cr),
-    .out_grey_o(co_g), .out_flags_o(co_f)
-  );
-
-  // lane folding (LaneGroups = F > 1, docs/rtl.md "Lane folding"): csgm_aggregate takes and gives
-  // F beats of Lanes lanes per pixel; the cost and WTA stages around it still take whole vectors
-  localparam int Lanes = csgm_params_pkg::Lanes;
-  localparam int LaneGroups = csgm_params_pkg::LaneGroups;
-  localparam int CPayW = 2 * CensusBits + 8 + FlagsW;
-  logic                        cb_v, cb_r;
-  logic [Lanes*CostW-1:0]      cb_c;
-  logic [CensusBits-1:0]       cb_cl, cb_cr;
-  logic [7:0]                  cb_g;
-  logic [FlagsW-1:0]           cb_f;
-  logic                        ab_v, ab_r;
-  logic [Lanes*AggCostW-1:0]   ab_s;
-  logic [XW-1:0]               ab_x;
-  logic [YW-1:0]               ab_y;
-  logic [FlagsW-1:0]           ab_f;
   logic                        ag_v, ag_r;
-  logic [MaxDisp*AggCostW-1:0] ag_s;
+  logic [Lanes*AggCostW-1:0]   ag_s;
   logic [XW-1:0]               ag_x;
   logic [YW-1:0]               ag_y;
   logic [FlagsW-1:0]           ag_f;
-  if (LaneGroups > 1) begin : g_fold_adapt
-    csgm_lanes_scatter #(.Width(CostW), .Lanes(Lanes), .Groups(LaneGroups), .PayW(CPayW)) u_scatter (
-      .clk_i, .rst_ni, .in_valid_i(co_v), .in_ready_o(co_r), .in_data_i(co_c),
-      .in_pay_i({co_cl, co_cr, co_g, co_f}),
-      .out_valid_o(cb_v), .out_ready_i(cb_r), .out_data_o(cb_c), .out_pay_o({cb_cl, cb_cr, cb_g, cb_f}));
-    csgm_lanes_gather #(.Width(AggCostW), .Lanes(Lanes), .Groups(LaneGroups), .PayW(XW + YW + FlagsW)) u_gather (
-      .clk_i, .rst_ni, .in_valid_i(ab_v), .in_ready_o(ab_r), .in_data_i(ab_s), .in_pay_i({ab_x, ab_y, ab_f}),
-      .out_valid_o(ag_v), .out_ready_i(ag_r), .out_data_o(ag_s), .out_pay_o({ag_x, ag_y, ag_f}));
-  end else begin : g_unfolded
-    assign {cb_v, cb_c, cb_cl, cb_cr, cb_g, cb_f} = {co_v, co_c, co_cl, co_cr, co_g, co_f};
-    assign co_r = cb_r;
-    assign {ag_v, ag_s, ag_x, ag_y, ag_f} = {ab_v, ab_s, ab_x, ab_y, ab_f};
-    assign ab_r = ag_r;
-  end
-  csgm_aggregate u_aggregate (
-    .clk_i, .rst_ni, .width_i(r_width_q), .height_i(r_height_q), .num_disp_i(r_nd_q),
-    .p1_i(r_p1_q), .p2_i(r_p2_q), .p2_adaptive_i(r_p2a_q), .p2_build_i(build_q), .busy_o(tbl_busy),
-    .in_valid_i(cb_v), .in_ready_o(cb_r), .in_cost_i(cb_c), .in_cl_i(cb_cl), .in_cr_i(cb_cr),
-    .in_grey_i(cb_g), .in_flags_i(cb_f),
-    .out_valid_o(ab_v), .out_ready_i(ab_r), .out_s_o(ab_s), .out_x_o(ab_x), .out_y_o(ab_y),
-    .out_flags_o(ab_f)
-  );
-  logic unused_ag_y;
-  assign unused_ag_y = ^ag_y;
-
-  logic                        wt_v, wt_r;
-  logic [csgm_pkg::DispWordW-1:0] wt_word;
-  logic [DispIdxW-1:0]         wt_dint;
-  logic [7:0]                  wt_conf;
-  logic [MaxDisp*AggCostW-1:0] wt_s;
-  logic [XW-1:0]               wt_x;
-  logic [FlagsW-1:0]           wt_f;
-  csgm_wta u_wta (
-    .clk_i, .rst_ni, .num_disp_i(r_nd_q), .uniqueness_i(r_uniq_q), .subpixel_i(r_sub_q),
-    .in_valid_i(ag_v), .in_ready_o(ag_r), .in_s_i(ag_s), .in_x_i(ag_x), .in_flags_i(ag_f),
-    .out_valid_o(wt_v), .out_ready_i(wt_r), .out_word_o(wt_word), .out_dint_o(wt_dint),
-    .out_conf_o(wt_conf), .out_s_o(wt_s), .out_x_o(wt_x), .out_flags_o(wt_f)
-  );
-
   logic              lr_v, lr_r;
   logic [csgm_pkg::DispWordW-1:0] lr_word;
   logic [7:0]        lr_conf;
   logic [FlagsW-1:0] lr_f;
-  csgm_lr_check u_lr_check (
-    .clk_i, .rst_ni, .num_disp_i(r_nd_q), .lr_check_i(r_lr_q), .lr_tol_i(r_tol_q),
-    .in_valid_i(wt_v), .in_ready_o(wt_r), .in_word_i(wt_word), .in_dint_i(wt_dint),
-    .in_conf_i(wt_conf), .in_s_i(wt_s), .in_x_i(wt_x), .in_flags_i(wt_f),
-    .out_valid_o(lr_v), .out_ready_i(lr_r), .out_word_o(lr_word), .out_conf_o(lr_conf),
-    .out_flags_o(lr_f)
+  logic                        wt_v, wt_r;
+  logic [csgm_pkg::DispWordW-1:0] wt_word;
+  logic [DispIdxW-1:0]         wt_dint;
+  logic [7:0]                  wt_conf;
+  logic [Lanes*AggCostW-1:0]   wt_s;
+  logic [XW-1:0]               wt_x;
+  logic [FlagsW-1:0]           wt_f;
+  if (LaneGroups > 1) begin : g_fold_cost
+    csgm_cost_fold u_cost (
+      .clk_i, .rst_ni, .num_disp_i(r_nd_q),
+      .in_valid_i(sh_v), .in_ready_o(sh_r), .in_cl_i(sh_cl), .in_cr_i(sh_cr), .in_grey_i(sh_g),
+      .in_flags_i(sh_f),
+      .out_valid_o(co_v), .out_ready_i(co_r), .out_cost_o(co_c), .out_cl_o(co_cl), .out_cr_o(co_cr),
+      .out_grey_o(co_g), .out_flags_o(co_f)
+    );
+  end else begin : g_cost
+    csgm_cost u_cost (
+      .clk_i, .rst_ni, .num_disp_i(r_nd_q),
+      .in_valid_i(sh_v), .in_ready_o(sh_r), .in_cl_i(sh_cl), .in_cr_i(sh_cr), .in_grey_i(sh_g),
+      .in_flags_i(sh_f),
+      .out_valid_o(co_v), .out_ready_i(co_r), .out_cost_o(co_c), .out_cl_o(co_cl), .out_cr_o(co_cr),
+      .out_grey_o(co_g), .out_flags_o(co_f)
+    );
+  end
+
+  csgm_aggregate u_aggregate (
+    .clk_i, .rst_ni, .width_i(r_width_q), .height_i(r_height_q), .num_disp_i(r_nd_q),
+    .p1_i(r_p1_q), .p2_i(r_p2_q), .p2_adaptive_i(r_p2a_q), .p2_build_i(build_q), .busy_o(tbl_busy),
+    .in_valid_i(co_v), .in_ready_o(co_r), .in_cost_i(co_c), .in_cl_i(co_cl), .in_cr_i(co_cr),
+    .in_grey_i(co_g), .in_flags_i(co_f),
+    .out_valid_o(ag_v), .out_ready_i(ag_r), .out_s_o(ag_s), .out_x_o(ag_x), .out_y_o(ag_y),
+    .out_flags_o(ag_f)
   );
+  logic unused_ag_y;
+  assign unused_ag_y = ^ag_y;
+
+  if (LaneGroups > 1) begin : g_fold_wta
+    csgm_wta_fold u_wta (
+      .clk_i, .rst_ni, .num_disp_i(r_nd_q), .uniqueness_i(r_uniq_q), .subpixel_i(r_sub_q),
+      .in_valid_i(ag_v), .in_ready_o(ag_r), .in_s_i(ag_s), .in_x_i(ag_x), .in_flags_i(ag_f),
+      .out_valid_o(wt_v), .out_ready_i(wt_r), .out_word_o(wt_word), .out_dint_o(wt_dint),
+      .out_conf_o(wt_conf), .out_s_o(wt_s), .out_x_o(wt_x), .out_flags_o(wt_f)
+    );
+    csgm_lr_check_fold u_lr_check (
+      .clk_i, .rst_ni, .num_disp_i(r_nd_q), .lr_check_i(r_lr_q), .lr_tol_i(r_tol_q),
+      .in_valid_i(wt_v), .in_ready_o(wt_r), .in_word_i(wt_word), .in_dint_i(wt_dint),
+      .in_conf_i(wt_conf), .in_s_i(wt_s), .in_x_i(wt_x), .in_flags_i(wt_f),
+      .out_valid_o(lr_v), .out_ready_i(lr_r), .out_word_o(lr_word), .out_conf_o(lr_conf),
+      .out_flags_o(lr_f)
+    );
+  end else begin : g_wta
+    csgm_wta u_wta (
+      .clk_i, .rst_ni, .num_disp_i(r_nd_q), .uniqueness_i(r_uniq_q), .subpixel_i(r_sub_q),
+      .in_valid_i(ag_v), .in_ready_o(ag_r), .in_s_i(ag_s), .in_x_i(ag_x), .in_flags_i(ag_f),
+      .out_valid_o(wt_v), .out_ready_i(wt_r), .out_word_o(wt_word), .out_dint_o(wt_dint),
+      .out_conf_o(wt_conf), .out_s_o(wt_s), .out_x_o(wt_x), .out_flags_o(wt_f)
+    );
+    csgm_lr_check u_lr_check (
+      .clk_i, .rst_ni, .num_disp_i(r_nd_q), .lr_check_i(r_lr_q), .lr_tol_i(r_tol_q),
+      .in_valid_i(wt_v), .in_ready_o(wt_r), .in_word_i(wt_word), .in_dint_i(wt_dint),
+      .in_conf_i(wt_conf), .in_s_i(wt_s), .in_x_i(wt_x), .in_flags_i(wt_f),
+      .out_valid_o(lr_v), .out_ready_i(lr_r), .out_word_o(lr_word), .out_conf_o(lr_conf),
+      .out_flags_o(lr_f)
+    );
+  end
 
   logic              ro_v, ro_r;
   logic [csgm_pkg::DispWordW-1:0] ro_word;
