@@ -118,11 +118,16 @@ endif()
 
 # lane folding (issue 14): csgm_wta_fold, the winner-takes-all stage over a beat stream, on the
 # folded test configurations t_l4 (F = 4) and t_l8q (F = 2) and on small (F = 1: csgm_wta's
-# words), test names prefixed with the configuration; lint (Verilator -Wall), Yosys and Icarus
-# with csgm_wta_fold as the top (RtlLint.* etc. elaborate csgm_top, which does not use it yet)
+# words, with CSGM_RTL_FOLD_F1_SUITES), test names prefixed with the configuration; lint
+# (Verilator -Wall), Yosys and Icarus with csgm_wta_fold as the top (also for F = 1)
 if(CSGM_RTL_VARIANT_SUITES)
   csgm_rtl_test_cfg(test_wta_fold_rtl_t_l4 csgm_wta_fold t_l4 TL4 test_wta_fold.cpp)
   csgm_rtl_test_cfg(test_wta_fold_rtl_t_l8q csgm_wta_fold t_l8q TL8q test_wta_fold.cpp)
+endif()
+# the F = 1 case of the folded modules (a beat is a pixel; csgm_top never instantiates them so):
+# their suites on small only with -DCSGM_RTL_FOLD_F1_SUITES=ON (three more Verilated models)
+option(CSGM_RTL_FOLD_F1_SUITES "Build the folded stages' suites on small (F = 1)" OFF)
+if(CSGM_RTL_VARIANT_SUITES AND CSGM_RTL_FOLD_F1_SUITES)
   csgm_rtl_test_cfg(test_wta_fold_rtl_small csgm_wta_fold small Small test_wta_fold.cpp)
 endif()
 foreach(_cfg t_l4 t_l8q small)
@@ -146,14 +151,14 @@ endforeach()
 
 # lane folding (issue 14): csgm_cost_fold and csgm_lr_check_fold against the model stages on the
 # folded test configurations t_l4 (Lanes 4, F = 4), t_l8q (Lanes 8, F = 2) and small (F = 1: a beat
-# is a pixel), test names prefixed with the configuration (t_l4.Small/CostFoldRtl...).  csgm_top
-# does not instantiate them (yet), so RtlLint/RtlYosys/RtlIcarus of csgm_top do not see them: they
-# are linted, read by Yosys and elaborated by Icarus as tops of their own here.
+# is a pixel; with CSGM_RTL_FOLD_F1_SUITES), test names prefixed with the configuration
+# (t_l4.Small/CostFoldRtl...).  Also linted, read by Yosys and elaborated by Icarus as tops of their
+# own (csgm_top instantiates them for F > 1 only).
 foreach(_fold t_l4:TL4 t_l8q:TL8q small:Small)
   string(REPLACE ":" ";" _fold ${_fold})
   list(GET _fold 0 _cfg)
   list(GET _fold 1 _camel)
-  if(CSGM_RTL_VARIANT_SUITES)
+  if(CSGM_RTL_VARIANT_SUITES AND (NOT _cfg STREQUAL "small" OR CSGM_RTL_FOLD_F1_SUITES))
     csgm_rtl_test_cfg(test_cost_fold_rtl_${_cfg} csgm_cost_fold ${_cfg} ${_camel} test_cost_fold.cpp)
     csgm_rtl_test_cfg(test_lr_check_fold_rtl_${_cfg} csgm_lr_check_fold ${_cfg} ${_camel} test_lr_check_fold.cpp)
   endif()
