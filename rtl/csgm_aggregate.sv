@@ -207,21 +207,46 @@ module csgm_aggregate #(
       end
     end
     assign base0 = DispCountW'(32'(g0_q) * L);
+    // the previous-row words: F = 1, word x+1 is read as pixel x enters; F >= 2 (read ahead), word
+    // x+2 as the last beat of pixel x enters, the word before it kept in cap (the P2e of every
+    // forward path is then known, and registered, as a pixel's first beat enters)
+    logic           fwd_re;
+    logic [XW-1:0]  fwd_ra;
+    logic [LBW-1:0] sh_rd, tr_src;   // the word shifted into the window at pf0; TR's word
     csgm_ram_sdp #(.Depth(MaxWidth), .Width(LBW), .MemStyle(csgm_params_pkg::MemPathLines)) u_fwd_line (
       .clk_i,
       .we_i   (pf0),
       .waddr_i(LAW'(x0_q)),
       .wdata_i(fwd_wr),
-      .re_i   (in_fire && in_first),
-      .raddr_i(LAW'(fwd_raddr)),
+      .re_i   (fwd_re),
+      .raddr_i(LAW'(fwd_ra)),
       .rdata_o(fwd_rd)
     );
+    if (F > 1) begin : g_read_ahead
+      logic [LBW-1:0] cap_q;
+      logic [XW:0]    x2;
+      assign x2     = {1'b0, x_q} + (XW+1)'(2);
+      assign fwd_re = in_fire && 32'(gi_q) == F - 1;
+      assign fwd_ra = (x2 >= {1'b0, width_i}) ? XW'(x2 - {1'b0, width_i}) : XW'(x2);
+      always_ff @(posedge clk_i) begin
+        if (fwd_re) cap_q <= fwd_rd;
+      end
+      assign sh_rd  = cap_q;
+      assign tr_src = (32'(g0_q) == F - 1) ? cap_q : fwd_rd;
+      logic unused_raddr;
+      assign unused_raddr = ^fwd_raddr;
+    end else begin : g_read_at_pixel
+      assign fwd_re = in_fire && in_first;
+      assign fwd_ra = fwd_raddr;
+      assign sh_rd  = fwd_rd;
+      assign tr_src = fwd_rd;
+    end
 
     // previous-row window: *_r1 at x, *_r2 at x-1, the RAM word at x+1
     logic [7:0]    g_rd, g_r1_q;
     logic [PE-1:0] t_rd, t_r1_q;
-    assign g_rd = fwd_rd[NV*PE +: 8];
-    assign t_rd = fwd_rd[TOff +: PE];
+    assign g_rd = sh_rd[NV*PE +: 8];
+    assign t_rd = sh_rd[TOff +: PE];
 
     logic [PE-1:0] lr_q;   // L_LR of the previous pixel (and its minimum)
     logic [7:0]    gl_q;   // grey of the previous pixel
@@ -230,8 +255,33 @@ module csgm_aggregate #(
     logic [PV-1:0] v_lr, v_t;                 // the pixel's whole vectors (at its last beat)
     logic [PathCostW-1:0] n_lr, n_t;          // and their minima
 
-    assign steps[PLR*8 +: 8] = absdiff(g0_q8, gl_q);
-    assign steps[PT*8 +: 8]  = absdiff(g0_q8, g_r1_q);
+    // the adaptive P2 of the forward paths: F = 1 from the pixel in F0; F >= 2 from the pixel whose
+    // first beat enters (its predecessors' greys: the previous pixel in F0 or done, the previous
+    // row's words in the window, in cap and at the RAM output), registered (fp2e)
+    logic [NumPaths*PathCostW-1:0] fp2e;
+    logic [7:0] st_lr, st_t, st_tl, st_tr;   // the steps' other grey value
+    logic [7:0] st_g;                        // the grey of the stepping pixel
+    if (F > 1) begin : g_p2e_reg
+      logic [NumPaths*PathCostW-1:0] fp2e_q;
+      assign st_g  = in_grey_i;
+      assign st_lr = v0_q ? g0_q8 : gl_q;
+      assign st_t  = g_read_ahead.cap_q[NV*PE +: 8];
+      assign st_tr = fwd_rd[NV*PE +: 8];
+      always_ff @(posedge clk_i) begin
+        if (in_fire && in_first) fp2e_q <= p2e;
+      end
+      assign fp2e = fp2e_q;
+    end else begin : g_p2e_now
+      assign st_g  = g0_q8;
+      assign st_lr = gl_q;
+      assign st_t  = g_r1_q;
+      assign st_tr = g_rd;
+      assign fp2e  = p2e;
+    end
+    logic unused_fwd_words;   // fields of the two words and P2e ports not used on this side
+    assign unused_fwd_words = ^{sh_rd, tr_src, fp2e};
+    assign steps[PLR*8 +: 8] = absdiff(st_g, st_lr);
+    assign steps[PT*8 +: 8]  = absdiff(st_g, st_t);
 
     csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_lr (
       .vec_i(lr_q[PV-1:0]), .g_i(g0_q), .grp_o(p_lr), .lo_o(lo_lr), .hi_o(hi_lr));
@@ -252,7 +302,7 @@ module csgm_aggregate #(
         .clk_i, .la_en_i(in_fire), .la_g_i(gi_q), .la_cost_i(in_cost_i), .la_prev_i(la_prev),
         .la_lo_i(la_lo), .la_hi_i(la_hi), .st_en_i(f0), .st_g_i(g0_q),
         .st_c_top_i(c0_q[(L-1)*CostW +: CostW]), .st_hi_i(hi_lr), .st_valid_i(!sol0_q), .p1_i,
-        .p2e_i(p2e[PLR*PathCostW +: PathCostW]), .num_disp_i, .m_o(m_prev_lr));
+        .p2e_i(fp2e[PLR*PathCostW +: PathCostW]), .num_disp_i, .m_o(m_prev_lr));
       logic [PathCostW-1:0] unused_lr_min;   // the path unit's own minimum is not needed
       assign unused_lr_min = lr_q[PV +: PathCostW] ^ n_lr;
     end else begin : g_lr_min_unit
@@ -262,12 +312,12 @@ module csgm_aggregate #(
       .clk_i, .ce_i(f0),
       .cost_i(c0_q), .prev_i(p_lr), .prev_min_i(m_prev_lr),
       .lane_base_i(base0), .nb_lo_i(lo_lr), .nb_hi_i(hi_lr), .valid_i(!sol0_q),
-      .p1_i, .p2e_i(p2e[PLR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_lr), .min_o(m_lr));
+      .p1_i, .p2e_i(fp2e[PLR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_lr), .min_o(m_lr));
     csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_t (
       .clk_i, .ce_i(f0),
       .cost_i(c0_q), .prev_i(p_t), .prev_min_i(t_r1_q[PV +: PathCostW]),
       .lane_base_i(base0), .nb_lo_i(lo_t), .nb_hi_i(hi_t), .valid_i(!row00_q),
-      .p1_i, .p2e_i(p2e[PT*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_t), .min_o(m_t));
+      .p1_i, .p2e_i(fp2e[PT*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_t), .min_o(m_t));
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_lr (
       .clk_i, .en_i(f0), .g_i(g0_q), .l_i(l_lr), .min_i(m_lr), .full_o(v_lr), .min_o(n_lr));
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_t (
@@ -280,10 +330,11 @@ module csgm_aggregate #(
       logic [PVL-1:0] l_tl, l_tr, p_tl, p_tr;
       logic [PathCostW-1:0] m_tl, m_tr, lo_tl, hi_tl, lo_tr, hi_tr, n_tl, n_tr;
       logic [PV-1:0] v_tl, v_tr;
-      assign tr_rd = fwd_rd[2*PE +: PE];
-      assign tl_rd = fwd_rd[0*PE +: PE];
-      assign steps[PTL*8 +: 8] = absdiff(g0_q8, g_r2_q);
-      assign steps[PTR*8 +: 8] = absdiff(g0_q8, g_rd);
+      assign tr_rd = tr_src[2*PE +: PE];
+      assign tl_rd = sh_rd[0*PE +: PE];
+      assign st_tl = (F > 1 && v0_q) ? g_r1_q : g_r2_q;
+      assign steps[PTL*8 +: 8] = absdiff(st_g, st_tl);
+      assign steps[PTR*8 +: 8] = absdiff(st_g, st_tr);
       csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_tl (
         .vec_i(tl_r2_q[PV-1:0]), .g_i(g0_q), .grp_o(p_tl), .lo_o(lo_tl), .hi_o(hi_tl));
       csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_tr (
@@ -292,12 +343,12 @@ module csgm_aggregate #(
         .clk_i, .ce_i(f0),
         .cost_i(c0_q), .prev_i(p_tl), .prev_min_i(tl_r2_q[PV +: PathCostW]),
         .lane_base_i(base0), .nb_lo_i(lo_tl), .nb_hi_i(hi_tl), .valid_i(!row00_q && !sol0_q),
-        .p1_i, .p2e_i(p2e[PTL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_tl), .min_o(m_tl));
+        .p1_i, .p2e_i(fp2e[PTL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_tl), .min_o(m_tl));
       csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_tr (
         .clk_i, .ce_i(f0),
         .cost_i(c0_q), .prev_i(p_tr), .prev_min_i(tr_rd[PV +: PathCostW]),
         .lane_base_i(base0), .nb_lo_i(lo_tr), .nb_hi_i(hi_tr), .valid_i(!row00_q && !eol0_q),
-        .p1_i, .p2e_i(p2e[PTR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_tr), .min_o(m_tr));
+        .p1_i, .p2e_i(fp2e[PTR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_tr), .min_o(m_tr));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_tl (
         .clk_i, .en_i(f0), .g_i(g0_q), .l_i(l_tl), .min_i(m_tl), .full_o(v_tl), .min_o(n_tl));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_tr (
@@ -319,8 +370,9 @@ module csgm_aggregate #(
         end
       end
     end else begin : g_axis_fwd
-      logic unused_eol0;   // only TR needs the row end
-      assign unused_eol0 = eol0_q;
+      logic unused_eol0;   // only TR needs the row end (and TL the step)
+      assign unused_eol0 = eol0_q ^ (^st_tl) ^ (^st_tr);
+      assign st_tl = '0;
       assign fwd_wr = {g0_q8, n_t, v_t};
       always_comb begin
         for (int d = 0; d < L; d++) begin

@@ -75,6 +75,24 @@ if("p4" IN_LIST CSGM_RTL_CONFIGS)
   target_link_libraries(test_pipeline_p4_rtl PRIVATE ${OpenCV_LIBS})
 endif()
 
+# lane-folded board-size configurations (default_l16: default with 16 lanes; pynqz2): only when in
+# CSGM_RTL_CONFIGS (large models, label full)
+foreach(_fc default_l16:DefaultL16 pynqz2:Pynqz2)
+  string(REPLACE ":" ";" _fc ${_fc})
+  list(GET _fc 0 _cfg)
+  list(GET _fc 1 _camel)
+  if(_cfg IN_LIST CSGM_RTL_CONFIGS)
+    csgm_verilate(csgm_top ${_cfg})
+    add_executable(test_pipeline_fold_rtl_${_cfg} test_pipeline_fold.cpp)
+    target_link_libraries(test_pipeline_fold_rtl_${_cfg} PRIVATE csgm_vl_csgm_top_${_cfg} csgm_rtl_tb_common csgm_model
+                          GTest::gtest_main ${OpenCV_LIBS})
+    target_compile_definitions(test_pipeline_fold_rtl_${_cfg} PRIVATE CSGM_RTL_CONFIG=${_cfg} CSGM_TEST_CFG=${_camel}
+                               CSGM_TEST_TOP=Vcsgm_top_${_cfg} CSGM_TEST_TOP_HEADER="Vcsgm_top_${_cfg}.h")
+    gtest_discover_tests(test_pipeline_fold_rtl_${_cfg} TEST_PREFIX "${_cfg}." PROPERTIES LABELS "rtl;full"
+                         DISCOVERY_TIMEOUT 120 TIMEOUT 7200)
+  endif()
+endforeach()
+
 # the K-row wavefront (rows_interleave = K > 1, docs/rtl.md): the aggregate and pipeline suites on
 # t_k2, t_k4 and t_k8 (small with K = 2, 4, 8), test names prefixed with the configuration
 function(csgm_rtl_test_cfg name top cfg camel src)

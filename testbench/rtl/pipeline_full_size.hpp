@@ -1,5 +1,5 @@
-// Shared body of the full-size pipeline tests PipelineRtlDefault / PipelineRtlD128 / PipelineRtlP4
-// (test_pipeline_<config>.cpp): one configuration's csgm_top on full-size real pairs and on
+// Shared body of the full-size pipeline tests PipelineRtlDefault / PipelineRtlD128 / PipelineRtlP4 /
+// PipelineRtlFolded (test_pipeline_<config>.cpp, test_pipeline_fold.cpp): one configuration's csgm_top on full-size real pairs and on
 // maximum-size random frames back to back, bit-exact against the model on every pixel, with the
 // frame period and latency printed and the period bounded by the census flush.
 #pragma once
@@ -39,9 +39,10 @@ void run_full_size_pair(const char* name, const csgm::GreyPair& p, const char* w
     std::cout << "[ timing   ] " << name << " " << what << " " << p.width << "x" << p.height << ": " << period
               << " cycles/frame = " << period / (p.width * p.height) << " cycles/pixel, latency "
               << r.out()[0].cycle - sof[0] << " cycles" << std::endl;
-    // the only gap between frames is the census flush (Ry rows + Rx beats)
+    // the only gap between frames is the census flush (Ry rows + Rx beats); lane folding: a pixel
+    // every LaneGroups cycles
     const int ry = (Cfg::CensusH - 1) / 2, rx = (Cfg::CensusW - 1) / 2;
-    EXPECT_LE(period, static_cast<double>(p.width) * (p.height + ry) + rx + 4);
+    EXPECT_LE(period, static_cast<double>(Cfg::LaneGroups) * (static_cast<double>(p.width) * (p.height + ry) + rx + 4));
   }
 }
 
