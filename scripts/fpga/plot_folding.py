@@ -40,7 +40,7 @@ def ensure_matplotlib():
     except ImportError:
         pass
     py = os.path.join(VENV, "bin", "python")
-    if os.path.realpath(sys.executable) == os.path.realpath(py):
+    if os.path.realpath(sys.prefix) == os.path.realpath(VENV):
         fail(f"matplotlib is not importable in {VENV}")
     if not os.path.exists(py):
         r = subprocess.run([sys.executable, "-m", "venv", VENV])
@@ -114,12 +114,19 @@ def plot(rows, out):
         w, h, d, p = size
         ax.plot([r["ppc"] for r in rs], [r["lut"] for r in rs], "o-",
                 label=f"{w}x{h}, D = {d}, {p} paths")
+        seen = {}
         for r in rs:
-            ax.annotate(f"{r['name']}\n{per_unit(r):.0f}", (r["ppc"], r["lut"]), fontsize=7,
-                        textcoords="offset points", xytext=(4, 4))
+            k = seen.get(r["ppc"], 0)   # labels of points at the same rate one under the other
+            seen[r["ppc"]] = k + 1
+            ax.annotate(f"{r['name']}: {per_unit(r):.0f}", (r["ppc"], r["lut"]), fontsize=7,
+                        textcoords="offset points", xytext=(-70 if r["ppc"] >= 1 else 5, 6 - 11 * k))
     v = VITIS
     ax.plot([v["ppc"]], [v["lut"]], "s", color="black", label=f"{v['name']}, D = 64, 4 paths")
     ax.set_xscale("log", base=2)
+    ticks = sorted({r["ppc"] for r in rows} | {v["ppc"]})
+    ax.set_xticks(ticks)
+    ax.set_xticklabels([f"1/{round(1 / t)}" if t < 1 else "1" for t in ticks])
+    ax.set_xlim(min(ticks) / 1.3, 1.3)
     ax.set_xlabel("pixels per clock (1 / cycles per pixel)")
     ax.set_ylabel("LUT (Yosys synth_xilinx, xc7)")
     ax.set_title("census-sgm lane folding: logic against rate\n(labels: LUT per path x disparity x pixel per clock)",
