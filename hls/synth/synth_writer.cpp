@@ -113,10 +113,11 @@ std::string memory_table(const ConfigInfo& c) {
                 "  reorder buffer          %12lld bits  %10.1f kbit\n"
                 "  fill, median            %12lld bits  %10.1f kbit\n"
                 "  P2 table                %12lld bits  %10.1f kbit\n"
+                "  WTA beats (folded)      %12lld bits  %10.1f kbit\n"
                 "  total                   %12lld bits  %10.1f kbit\n"
                 "  (whole-frame SGM would store %lld bits, %.1f kbit, instead of the stripe buffer)",
                 m.census_lines, kbit(m.census_lines), m.path_lines, kbit(m.path_lines), m.stripe_buffer,
-                kbit(m.stripe_buffer), m.reorder, kbit(m.reorder), m.post, kbit(m.post), m.p2_table, kbit(m.p2_table), m.total(), kbit(m.total()),
+                kbit(m.stripe_buffer), m.reorder, kbit(m.reorder), m.post, kbit(m.post), m.p2_table, kbit(m.p2_table), m.wta_beats, kbit(m.wta_beats), m.total(), kbit(m.total()),
                 m.whole_frame_cost_volume, kbit(m.whole_frame_cost_volume));
   return buf;
 }

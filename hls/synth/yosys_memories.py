@@ -22,13 +22,14 @@ import sys
 # README.txt line label -> buffer key; memory instance path -> buffer key
 FORMULA_LABELS = [("census line buffers", "census"), ("path line buffers", "paths"),
                   ("stripe buffer", "stripe"), ("reorder buffer", "reorder"),
-                  ("fill, median", "post"), ("P2 table", "p2 table"), ("total", "total")]
+                  ("fill, median", "post"), ("P2 table", "p2 table"), ("WTA beats (folded)", "wta beats"),
+                  ("total", "total")]
 BUFFER_OF = [(r"u_census\.", "census"), (r"u_aggregate\.(g_\w+\.)?u_(fwd|bwd)_line\.", "paths"),
              (r"u_aggregate\.u_stripe\.", "stripe"), (r"u_reorder\.", "reorder"),
-             (r"u_(fill|median|lr_check)\.", "post"), (r"u_p2\.", "p2 table")]
+             (r"u_(fill|median|lr_check)\.", "post"), (r"u_p2\.", "p2 table"), (r"u_wta\.", "wta beats")]
 BUFFER_NAME = {"census": "census line buffers", "paths": "path line buffers", "stripe": "stripe buffer",
                "reorder": "reorder buffer", "post": "fill, median (LR check)", "p2 table": "P2 table",
-               "other": "other"}
+               "wta beats": "WTA beats (folded)", "other": "other"}
 
 
 def sources_of(d):
@@ -140,7 +141,7 @@ def main(argv):
     print(f"{'buffer':32s} {'Yosys bits':>11s} {'formula bits':>13s} {'Yosys/formula':>14s}")
     tot = 0
     unequal = []
-    for key in ["census", "paths", "stripe", "reorder", "post", "p2 table", "other"]:
+    for key in ["census", "paths", "stripe", "reorder", "post", "p2 table", "wta beats", "other"]:
         b = sum(r["bits"] for r in rows if r["buffer"] == key)
         if not b and key not in formula:
             continue

@@ -146,6 +146,9 @@ MemoryBits memory_bits(const ConfigInfo& c, int w, int nd, int h) {
   m.post = W * (sw + 8) + W * (sw + 9) + W * (sw + (sw + 8) + sw);
   // adaptive P2: one path-cost word per grey difference 0..255
   m.p2_table = 256LL * c.path_cost_bits;
+  // lane folding (lanes < max_disp): csgm_wta_fold reads a pixel's beats a second time from a buffer
+  // of LaneGroups slots of Lanes aggregated costs and their active bits (docs/rtl.md, "Folded WTA")
+  m.wta_beats = c.lane_groups > 1 ? static_cast<long long>(c.max_disp) * (c.agg_cost_bits + 1) : 0;
   m.whole_frame_cost_volume = H * W * D * (c.cost_bits + c.fwd_cost_bits);
   return m;
 }

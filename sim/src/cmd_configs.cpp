@@ -24,11 +24,11 @@ int cmd_configs(bool memory, const std::string& json_path) {
       const double k = 1024.0;
       std::printf("%-10s %10s %5d %8.0f %8.0f %8s %8.0f %8.0f %9.0f %11.0f %7.3f\n", c.name.c_str(), size.c_str(),
                   c.max_disp, m.census_lines / k, m.path_lines / k, stripes.c_str(), m.stripe_buffer / k,
-                  (m.reorder + m.post + m.p2_table) / k, m.total() / k, m.whole_frame_cost_volume / k,
+                  (m.reorder + m.post + m.p2_table + m.wta_beats) / k, m.total() / k, m.whole_frame_cost_volume / k,
                   static_cast<double>(m.stripe_buffer) / static_cast<double>(m.whole_frame_cost_volume));
     }
     std::printf("kbit = 1024 bits; census = census line buffers, paths = path line buffers, other = reorder + fill "
-                "+ median + P2 table;\nwhole-frame = the stripe buffer of full-frame SGM (H rows); ratio = stripe "
+                "+ median + P2 table (+ folded WTA beats);\nwhole-frame = the stripe buffer of full-frame SGM (H rows); ratio = stripe "
                 "buffer / whole-frame (docs/architecture.md)\n");
   } else {
     std::printf("%-10s %10s %6s %5s %7s %-8s %6s %8s  %s\n", "config", "max size", "disp", "step", "census", "pattern",
@@ -70,11 +70,14 @@ int cmd_configs(bool memory, const std::string& json_path) {
       e["fwd_cost_bits"] = c.fwd_cost_bits;
       e["fwd_bits"] = c.fwd_bits;
       e["fwd_shift"] = c.fwd_shift;
+      e["lanes"] = c.lanes;              // lane folding: disparities per cycle of the RTL
+      e["lane_groups"] = c.lane_groups;  // cycles per pixel
       e["agg_cost_bits"] = c.agg_cost_bits;
       e["min_disp_limit"] = c.min_disp_limit;
       e["memory_bits"] = {{"census_lines", m.census_lines}, {"path_lines", m.path_lines},
                           {"stripe_buffer", m.stripe_buffer}, {"reorder", m.reorder},
-                          {"post", m.post}, {"p2_table", m.p2_table}, {"total", m.total()},
+                          {"post", m.post}, {"p2_table", m.p2_table}, {"wta_beats", m.wta_beats},
+                          {"total", m.total()},
                           {"whole_frame_stripe_buffer", m.whole_frame_cost_volume}};
       nlohmann::json d;
       for (const auto& k : runtime_keys())

@@ -26,6 +26,7 @@ nlohmann::ordered_json memory_json(const ConfigInfo& c, const Runtime& rt) {
   j["reorder"] = m.reorder;
   j["post"] = m.post;
   j["p2_table"] = m.p2_table;
+  j["wta_beats"] = m.wta_beats;
   j["total"] = m.total();
   j["whole_frame_cost_volume"] = m.whole_frame_cost_volume;
   return j;

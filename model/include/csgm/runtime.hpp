@@ -130,7 +130,8 @@ struct MemoryBits {
   long long reorder = 0;         // disparity reorder buffer (one stripe: index word and confidence)
   long long post = 0;            // fill and median line buffers
   long long p2_table = 0;        // adaptive P2 per grey difference
-  long long total() const { return census_lines + path_lines + stripe_buffer + reorder + post + p2_table; }
+  long long wta_beats = 0;       // lane folding: the folded WTA's beats of one pixel (0 unfolded)
+  long long total() const { return census_lines + path_lines + stripe_buffer + reorder + post + p2_table + wta_beats; }
   long long whole_frame_cost_volume = 0;  // what full-frame SGM of the same size stores instead
 };
 MemoryBits memory_bits(const ConfigInfo& cfg, int w = 0, int nd = 0, int h = 0);
