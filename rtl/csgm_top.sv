@@ -361,13 +361,6 @@ module csgm_top #(
       .out_valid_o(wt_v), .out_ready_i(wt_r), .out_word_o(wt_word), .out_dint_o(wt_dint),
       .out_conf_o(wt_conf), .out_s_o(wt_s), .out_x_o(wt_x), .out_flags_o(wt_f)
     );
-    csgm_lr_check_fold u_lr_check (
-      .clk_i, .rst_ni, .num_disp_i(r_nd_q), .lr_check_i(r_lr_q), .lr_tol_i(r_tol_q),
-      .in_valid_i(wt_v), .in_ready_o(wt_r), .in_word_i(wt_word), .in_dint_i(wt_dint),
-      .in_conf_i(wt_conf), .in_s_i(wt_s), .in_x_i(wt_x), .in_flags_i(wt_f),
-      .out_valid_o(lr_v), .out_ready_i(lr_r), .out_word_o(lr_word), .out_conf_o(lr_conf),
-      .out_flags_o(lr_f)
-    );
   end else begin : g_wta
     csgm_wta u_wta (
       .clk_i, .rst_ni, .num_disp_i(r_nd_q), .uniqueness_i(r_uniq_q), .subpixel_i(r_sub_q),
@@ -375,14 +368,17 @@ module csgm_top #(
       .out_valid_o(wt_v), .out_ready_i(wt_r), .out_word_o(wt_word), .out_dint_o(wt_dint),
       .out_conf_o(wt_conf), .out_s_o(wt_s), .out_x_o(wt_x), .out_flags_o(wt_f)
     );
-    csgm_lr_check u_lr_check (
-      .clk_i, .rst_ni, .num_disp_i(r_nd_q), .lr_check_i(r_lr_q), .lr_tol_i(r_tol_q),
-      .in_valid_i(wt_v), .in_ready_o(wt_r), .in_word_i(wt_word), .in_dint_i(wt_dint),
-      .in_conf_i(wt_conf), .in_s_i(wt_s), .in_x_i(wt_x), .in_flags_i(wt_f),
-      .out_valid_o(lr_v), .out_ready_i(lr_r), .out_word_o(lr_word), .out_conf_o(lr_conf),
-      .out_flags_o(lr_f)
-    );
   end
+  // the LR check: csgm_lr_check_fold for every F (with F = 1 it is csgm_lr_check's logic: 615 / 603
+  // LUT, 2,819 ps both on the xc7 model for small); outside a generate block, where Icarus 11's
+  // 4-state simulation gives X words from csgm_lr_check's per-slot generate loops (RtlIcarusX)
+  csgm_lr_check_fold u_lr_check (
+    .clk_i, .rst_ni, .num_disp_i(r_nd_q), .lr_check_i(r_lr_q), .lr_tol_i(r_tol_q),
+    .in_valid_i(wt_v), .in_ready_o(wt_r), .in_word_i(wt_word), .in_dint_i(wt_dint),
+    .in_conf_i(wt_conf), .in_s_i(wt_s), .in_x_i(wt_x), .in_flags_i(wt_f),
+    .out_valid_o(lr_v), .out_ready_i(lr_r), .out_word_o(lr_word), .out_conf_o(lr_conf),
+    .out_flags_o(lr_f)
+  );
 
   logic              ro_v, ro_r;
   logic [csgm_pkg::DispWordW-1:0] ro_word;
