@@ -17,8 +17,8 @@ include(${CMAKE_SOURCE_DIR}/testbench/support/csgm_skipped_test.cmake)
 csgm_tool_usable(_have_yosys "${CSGM_YOSYS}")
 csgm_tool_usable(_have_iverilog "${CSGM_IVERILOG}")
 # lint and elaborate also the configurations that are not simulated (d128: 128 disparities, p4: 4 paths,
-# t_k4, t_k8: the K-row wavefront; t_fwdq, t_k4q, ultra96: lossy forward sums; t_l4, t_l8q: lane folding)
-set(CSGM_RTL_LINT_CONFIGS "${CSGM_RTL_CONFIGS};d128;p4;t_k4;t_k8;t_fwdq;t_k4q;ultra96;t_l4;t_l8q" CACHE STRING "Configurations linted and read by Yosys")
+# t_k4, t_k8: the K-row wavefront; t_fwdq, t_k4q, ultra96: lossy forward sums; t_l4, t_l8q, pynqz2: lane folding, pynqz2 with 4 paths)
+set(CSGM_RTL_LINT_CONFIGS "${CSGM_RTL_CONFIGS};d128;p4;t_k4;t_k8;t_fwdq;t_k4q;ultra96;t_l4;t_l8q;pynqz2" CACHE STRING "Configurations linted and read by Yosys")
 list(REMOVE_DUPLICATES CSGM_RTL_LINT_CONFIGS)
 foreach(cfg ${CSGM_RTL_LINT_CONFIGS})
   add_test(NAME RtlLint.${cfg}

@@ -371,7 +371,7 @@ module csgm_aggregate #(
       end
     end else begin : g_axis_fwd
       logic unused_eol0;   // only TR needs the row end (and TL the step)
-      assign unused_eol0 = eol0_q ^ (^st_tl) ^ (^st_tr);
+      assign unused_eol0 = eol0_q ^ (^st_tl) ^ (^st_tr) ^ (^g_r1_q);   // (F > 1: T's step from cap)
       assign st_tl = '0;
       assign fwd_wr = {g0_q8, n_t, v_t};
       always_comb begin
