@@ -634,26 +634,45 @@ module csgm_aggregate #(
     assign c_take = ce_b;
     assign b0     = vc_q && ce_b;
     assign pb0    = b0 && 32'(gb0) == F - 1;   // the pixel's last beat
-    // the row-below line buffer, read as a pixel's first beat enters the path stage (in step with it)
-    logic [XW-1:0]  bwd_raddr;
-    logic [LBW-1:0] bwd_rd, bwd_wr;
+    // the row-below line buffer: F = 1, word x-1 is read as pixel x's beat enters the C registers
+    // (in step with it); F >= 2 (read ahead, as the forward section's), word x-2 as the last beat of
+    // pixel x enters them, the word before it kept in bcap (the P2e of every backward path is then
+    // known, and registered, as a pixel's first beat enters the C registers)
+    logic           bwd_re;
+    logic [XW-1:0]  bwd_ra;
+    logic [LBW-1:0] bwd_rd, bwd_wr, bsh_rd, bl_src;   // the word shifted in at pb0; BL's word
     logic [DispCountW-1:0] base_b;
     assign base_b    = DispCountW'(32'(gb0) * L);
-    assign bwd_raddr = (a_x == '0) ? width_i - XW'(1) : a_x - XW'(1);
     csgm_ram_sdp #(.Depth(MaxWidth), .Width(LBW), .MemStyle(csgm_params_pkg::MemPathLines)) u_bwd_line (
       .clk_i,
       .we_i   (pb0),
       .waddr_i(LAW'(b0_x)),
       .wdata_i(bwd_wr),
-      .re_i   (c_first),
-      .raddr_i(LAW'(bwd_raddr)),
+      .re_i   (bwd_re),
+      .raddr_i(LAW'(bwd_ra)),
       .rdata_o(bwd_rd)
     );
+    if (F > 1) begin : g_bwd_read_ahead
+      logic [LBW-1:0] bcap_q;
+      assign bwd_re = a_fire;
+      // the word the next pixel in backward order needs: x - 2 modulo the width (width >= 5)
+      assign bwd_ra = (a_x >= XW'(2)) ? a_x - XW'(2) : a_x + width_i - XW'(2);
+      always_ff @(posedge clk_i) begin
+        if (bwd_re) bcap_q <= bwd_rd;
+      end
+      assign bsh_rd = bcap_q;
+      assign bl_src = (32'(gb0) == F - 1) ? bcap_q : bwd_rd;
+    end else begin : g_bwd_read_at_pixel
+      assign bwd_re = c_first;
+      assign bwd_ra = (a_x == '0) ? width_i - XW'(1) : a_x - XW'(1);
+      assign bsh_rd = bwd_rd;
+      assign bl_src = bwd_rd;
+    end
     // row-below window: *_r1 at x, *_r2 at x+1, the RAM word at x-1
     logic [7:0]    gb_rd, gb_r1_q;
     logic [PE-1:0] b_rd, b_r1_q;
-    assign gb_rd = bwd_rd[NV*PE +: 8];
-    assign b_rd  = bwd_rd[TOff +: PE];
+    assign gb_rd = bsh_rd[NV*PE +: 8];
+    assign b_rd  = bsh_rd[TOff +: PE];
 
     logic [PE-1:0] rl_q;
     logic [7:0]    gr_q;
@@ -665,8 +684,33 @@ module csgm_aggregate #(
     logic [PVL-1:0] l_rl, l_b, p_rl, p_b;
     logic [PathCostW-1:0] m_rl, m_b, lo_rl, hi_rl, lo_b, hi_b, n_rl, n_b;
     logic [PV-1:0] v_rl, v_b;
-    assign steps[PRL*8 +: 8] = absdiff(gb, gr_q);
-    assign steps[PB*8 +: 8]  = absdiff(gb, gb_r1_q);
+    // the adaptive P2 of the backward paths: F = 1 from the beat in the path stage; F >= 2 from the
+    // pixel whose first beat enters the C registers (c_first; its predecessors' greys: the previous
+    // pixel in the path stage or done, the row below's words in the window, in bcap and at the RAM
+    // output), registered (bp2e)
+    logic [NumPaths*PathCostW-1:0] bp2e;
+    logic [7:0] sb_g, sb_rl, sb_b, sb_br, sb_bl;   // the stepping pixel's grey; the steps' other
+    if (F > 1) begin : g_bp2e_reg
+      logic [NumPaths*PathCostW-1:0] bp2e_q;
+      assign sb_g  = a_g;
+      assign sb_rl = vc_q ? gb : gr_q;
+      assign sb_b  = g_bwd_read_ahead.bcap_q[NV*PE +: 8];
+      assign sb_bl = bwd_rd[NV*PE +: 8];
+      always_ff @(posedge clk_i) begin
+        if (c_first) bp2e_q <= p2e;
+      end
+      assign bp2e = bp2e_q;
+    end else begin : g_bp2e_now
+      assign sb_g  = gb;
+      assign sb_rl = gr_q;
+      assign sb_b  = gb_r1_q;
+      assign sb_bl = gb_rd;
+      assign bp2e  = p2e;
+    end
+    logic unused_bwd_words;   // fields of the two words and P2e ports not used on this side
+    assign unused_bwd_words = ^{bsh_rd, bl_src, bp2e, sb_br, sb_bl, gb_r1_q};
+    assign steps[PRL*8 +: 8] = absdiff(sb_g, sb_rl);
+    assign steps[PB*8 +: 8]  = absdiff(sb_g, sb_b);
 
     csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_rl (
       .vec_i(rl_q[PV-1:0]), .g_i(gb0), .grp_o(p_rl), .lo_o(lo_rl), .hi_o(hi_rl));
@@ -686,7 +730,7 @@ module csgm_aggregate #(
         .clk_i, .la_en_i(c_beat), .la_g_i(gc_q), .la_cost_i(cost_a), .la_prev_i(la_prev),
         .la_lo_i(la_lo), .la_hi_i(la_hi), .st_en_i(b0), .st_g_i(gb0),
         .st_c_top_i(cb[(L-1)*CostW +: CostW]), .st_hi_i(hi_rl), .st_valid_i(!sol_b), .p1_i,
-        .p2e_i(p2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .m_o(m_prev_rl));
+        .p2e_i(bp2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .m_o(m_prev_rl));
       logic [PathCostW-1:0] unused_rl_min;
       assign unused_rl_min = rl_q[PV +: PathCostW] ^ n_rl;
     end else begin : g_rl_min_unit
@@ -696,12 +740,12 @@ module csgm_aggregate #(
       .clk_i, .ce_i(b0),
       .cost_i(cb), .prev_i(p_rl), .prev_min_i(m_prev_rl),
       .lane_base_i(base_b), .nb_lo_i(lo_rl), .nb_hi_i(hi_rl), .valid_i(!sol_b),
-      .p1_i, .p2e_i(p2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_rl), .min_o(m_rl));
+      .p1_i, .p2e_i(bp2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_rl), .min_o(m_rl));
     csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_b (
       .clk_i, .ce_i(b0),
       .cost_i(cb), .prev_i(p_b), .prev_min_i(b_r1_q[PV +: PathCostW]),
       .lane_base_i(base_b), .nb_lo_i(lo_b), .nb_hi_i(hi_b), .valid_i(below),
-      .p1_i, .p2e_i(p2e[PB*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_b), .min_o(m_b));
+      .p1_i, .p2e_i(bp2e[PB*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_b), .min_o(m_b));
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_rl (
       .clk_i, .en_i(b0), .g_i(gb0), .l_i(l_rl), .min_i(m_rl), .full_o(v_rl), .min_o(n_rl));
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_b (
@@ -737,10 +781,11 @@ module csgm_aggregate #(
       logic [PVL-1:0] l_br, l_bl, l_br1_q, l_bl1_q, p_br, p_bl;
       logic [PathCostW-1:0] m_br, m_bl, lo_br, hi_br, lo_bl, hi_bl, n_br, n_bl;
       logic [PV-1:0] v_br, v_bl;
-      assign br_rd = bwd_rd[2*PE +: PE];
-      assign bl_rd = bwd_rd[0*PE +: PE];
-      assign steps[PBR*8 +: 8] = absdiff(gb, gb_r2_q);
-      assign steps[PBL*8 +: 8] = absdiff(gb, gb_rd);
+      assign br_rd = bsh_rd[2*PE +: PE];
+      assign bl_rd = bl_src[0*PE +: PE];
+      assign sb_br = (F > 1 && vc_q) ? gb_r1_q : gb_r2_q;
+      assign steps[PBR*8 +: 8] = absdiff(sb_g, sb_br);
+      assign steps[PBL*8 +: 8] = absdiff(sb_g, sb_bl);
       csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_br (
         .vec_i(br_r2_q[PV-1:0]), .g_i(gb0), .grp_o(p_br), .lo_o(lo_br), .hi_o(hi_br));
       csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_bl (
@@ -749,12 +794,12 @@ module csgm_aggregate #(
         .clk_i, .ce_i(b0),
         .cost_i(cb), .prev_i(p_br), .prev_min_i(br_r2_q[PV +: PathCostW]),
         .lane_base_i(base_b), .nb_lo_i(lo_br), .nb_hi_i(hi_br), .valid_i(below && !sol_b),
-        .p1_i, .p2e_i(p2e[PBR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_br), .min_o(m_br));
+        .p1_i, .p2e_i(bp2e[PBR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_br), .min_o(m_br));
       csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_bl (
         .clk_i, .ce_i(b0),
         .cost_i(cb), .prev_i(p_bl), .prev_min_i(bl_rd[PV +: PathCostW]),
         .lane_base_i(base_b), .nb_lo_i(lo_bl), .nb_hi_i(hi_bl), .valid_i(below && !eol_b),
-        .p1_i, .p2e_i(p2e[PBL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_bl), .min_o(m_bl));
+        .p1_i, .p2e_i(bp2e[PBL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_bl), .min_o(m_bl));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_br (
         .clk_i, .en_i(b0), .g_i(gb0), .l_i(l_br), .min_i(m_br), .full_o(v_br), .min_o(n_br));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_bl (
@@ -781,8 +826,9 @@ module csgm_aggregate #(
         end
       end
     end else begin : g_axis_bwd
-      logic unused_eol_b;  // only BL needs the row end
+      logic unused_eol_b;  // only BL needs the row end (and BR, BL the steps)
       assign unused_eol_b = eol_b;
+      assign sb_br = '0;
       assign bwd_wr = {gb, n_b, v_b};
       always_comb begin
         for (int d = 0; d < L; d++) begin
