@@ -208,8 +208,9 @@ module csgm_aggregate #(
     end
     assign base0 = DispCountW'(32'(g0_q) * L);
     // the previous-row words: F = 1, word x+1 is read as pixel x enters; F >= 2 (read ahead), word
-    // x+2 as the last beat of pixel x enters, the word before it kept in cap (the P2e of every
-    // forward path is then known, and registered, as a pixel's first beat enters)
+    // x+2 as the last beat of pixel x enters, and taken into nx as that beat leaves F0: pixel x+1's
+    // beats then find their TR word in a register, and the P2e of every forward path is known (and
+    // registered) as a pixel's first beat enters
     logic           fwd_re;
     logic [XW-1:0]  fwd_ra;
     logic [LBW-1:0] sh_rd, tr_src;   // the word shifted into the window at pf0; TR's word
@@ -223,16 +224,16 @@ module csgm_aggregate #(
       .rdata_o(fwd_rd)
     );
     if (F > 1) begin : g_read_ahead
-      logic [LBW-1:0] cap_q;
+      logic [LBW-1:0] nx_q;   // the word of x+1 for every beat of pixel x (taken at pf0 of x-1)
       logic [XW:0]    x2;
       assign x2     = {1'b0, x_q} + (XW+1)'(2);
       assign fwd_re = in_fire && 32'(gi_q) == F - 1;
       assign fwd_ra = (x2 >= {1'b0, width_i}) ? XW'(x2 - {1'b0, width_i}) : XW'(x2);
       always_ff @(posedge clk_i) begin
-        if (fwd_re) cap_q <= fwd_rd;
+        if (pf0) nx_q <= fwd_rd;
       end
-      assign sh_rd  = cap_q;
-      assign tr_src = (32'(g0_q) == F - 1) ? cap_q : fwd_rd;
+      assign sh_rd  = nx_q;
+      assign tr_src = nx_q;   // from a register: the RAM output does not reach the path units
       logic unused_raddr;
       assign unused_raddr = ^fwd_raddr;
     end else begin : g_read_at_pixel
@@ -257,7 +258,7 @@ module csgm_aggregate #(
 
     // the adaptive P2 of the forward paths: F = 1 from the pixel in F0; F >= 2 from the pixel whose
     // first beat enters (its predecessors' greys: the previous pixel in F0 or done, the previous
-    // row's words in the window, in cap and at the RAM output), registered (fp2e)
+    // row's words in the window, in nx and at the RAM output), registered (fp2e)
     logic [NumPaths*PathCostW-1:0] fp2e;
     logic [7:0] st_lr, st_t, st_tl, st_tr;   // the steps' other grey value
     logic [7:0] st_g;                        // the grey of the stepping pixel
@@ -265,7 +266,7 @@ module csgm_aggregate #(
       logic [NumPaths*PathCostW-1:0] fp2e_q;
       assign st_g  = in_grey_i;
       assign st_lr = v0_q ? g0_q8 : gl_q;
-      assign st_t  = g_read_ahead.cap_q[NV*PE +: 8];
+      assign st_t  = v0_q ? g_read_ahead.nx_q[NV*PE +: 8] : g_r1_q;
       assign st_tr = fwd_rd[NV*PE +: 8];
       always_ff @(posedge clk_i) begin
         if (in_fire && in_first) fp2e_q <= p2e;
@@ -636,8 +637,9 @@ module csgm_aggregate #(
     assign pb0    = b0 && 32'(gb0) == F - 1;   // the pixel's last beat
     // the row-below line buffer: F = 1, word x-1 is read as pixel x's beat enters the C registers
     // (in step with it); F >= 2 (read ahead, as the forward section's), word x-2 as the last beat of
-    // pixel x enters them, the word before it kept in bcap (the P2e of every backward path is then
-    // known, and registered, as a pixel's first beat enters the C registers)
+    // pixel x enters them, and taken into bnx as that beat leaves the path stage: BL's word comes from
+    // a register, and the P2e of every backward path is known (and registered) as a pixel's first
+    // beat enters the C registers
     logic           bwd_re;
     logic [XW-1:0]  bwd_ra;
     logic [LBW-1:0] bwd_rd, bwd_wr, bsh_rd, bl_src;   // the word shifted in at pb0; BL's word
@@ -653,15 +655,15 @@ module csgm_aggregate #(
       .rdata_o(bwd_rd)
     );
     if (F > 1) begin : g_bwd_read_ahead
-      logic [LBW-1:0] bcap_q;
+      logic [LBW-1:0] bnx_q;   // the word of x-1 for every beat of pixel x (taken at pb0 of x+1)
       assign bwd_re = a_fire;
       // the word the next pixel in backward order needs: x - 2 modulo the width (width >= 5)
       assign bwd_ra = (a_x >= XW'(2)) ? a_x - XW'(2) : a_x + width_i - XW'(2);
       always_ff @(posedge clk_i) begin
-        if (bwd_re) bcap_q <= bwd_rd;
+        if (pb0) bnx_q <= bwd_rd;
       end
-      assign bsh_rd = bcap_q;
-      assign bl_src = (32'(gb0) == F - 1) ? bcap_q : bwd_rd;
+      assign bsh_rd = bnx_q;
+      assign bl_src = bnx_q;   // from a register, as the forward section's
     end else begin : g_bwd_read_at_pixel
       assign bwd_re = c_first;
       assign bwd_ra = (a_x == '0) ? width_i - XW'(1) : a_x - XW'(1);
@@ -686,7 +688,7 @@ module csgm_aggregate #(
     logic [PV-1:0] v_rl, v_b;
     // the adaptive P2 of the backward paths: F = 1 from the beat in the path stage; F >= 2 from the
     // pixel whose first beat enters the C registers (c_first; its predecessors' greys: the previous
-    // pixel in the path stage or done, the row below's words in the window, in bcap and at the RAM
+    // pixel in the path stage or done, the row below's words in the window, in bnx and at the RAM
     // output), registered (bp2e)
     logic [NumPaths*PathCostW-1:0] bp2e;
     logic [7:0] sb_g, sb_rl, sb_b, sb_br, sb_bl;   // the stepping pixel's grey; the steps' other
@@ -694,7 +696,7 @@ module csgm_aggregate #(
       logic [NumPaths*PathCostW-1:0] bp2e_q;
       assign sb_g  = a_g;
       assign sb_rl = vc_q ? gb : gr_q;
-      assign sb_b  = g_bwd_read_ahead.bcap_q[NV*PE +: 8];
+      assign sb_b  = vc_q ? g_bwd_read_ahead.bnx_q[NV*PE +: 8] : gb_r1_q;
       assign sb_bl = bwd_rd[NV*PE +: 8];
       always_ff @(posedge clk_i) begin
         if (c_first) bp2e_q <= p2e;
