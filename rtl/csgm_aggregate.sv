@@ -214,11 +214,19 @@ module csgm_aggregate #(
     logic           fwd_re;
     logic [XW-1:0]  fwd_ra;
     logic [LBW-1:0] sh_rd, tr_src;   // the word shifted into the window at pf0; TR's word
+    // the written word: F >= 2, from registers a cycle after the pixel's last beat (the path units'
+    // minima do not reach the RAM input; the word is read for the next row, >= 3 pixels later)
+    logic           fwd_we;
+    logic [XW-1:0]  fwd_wa;
+    logic [LBW-1:0] fwd_wd;
+    csgm_line_wreg #(.Width(LBW), .XW(XW), .Reg(F > 1)) u_fwd_wreg (
+      .clk_i, .rst_ni, .we_i(pf0), .waddr_i(x0_q), .wdata_i(fwd_wr),
+      .we_o(fwd_we), .waddr_o(fwd_wa), .wdata_o(fwd_wd));
     csgm_ram_sdp #(.Depth(MaxWidth), .Width(LBW), .MemStyle(csgm_params_pkg::MemPathLines)) u_fwd_line (
       .clk_i,
-      .we_i   (pf0),
-      .waddr_i(LAW'(x0_q)),
-      .wdata_i(fwd_wr),
+      .we_i   (fwd_we),
+      .waddr_i(LAW'(fwd_wa)),
+      .wdata_i(fwd_wd),
       .re_i   (fwd_re),
       .raddr_i(LAW'(fwd_ra)),
       .rdata_o(fwd_rd)
@@ -645,11 +653,17 @@ module csgm_aggregate #(
     logic [LBW-1:0] bwd_rd, bwd_wr, bsh_rd, bl_src;   // the word shifted in at pb0; BL's word
     logic [DispCountW-1:0] base_b;
     assign base_b    = DispCountW'(32'(gb0) * L);
+    logic           bwd_we;
+    logic [XW-1:0]  bwd_wa;
+    logic [LBW-1:0] bwd_wd;
+    csgm_line_wreg #(.Width(LBW), .XW(XW), .Reg(F > 1)) u_bwd_wreg (
+      .clk_i, .rst_ni, .we_i(pb0), .waddr_i(b0_x), .wdata_i(bwd_wr),
+      .we_o(bwd_we), .waddr_o(bwd_wa), .wdata_o(bwd_wd));
     csgm_ram_sdp #(.Depth(MaxWidth), .Width(LBW), .MemStyle(csgm_params_pkg::MemPathLines)) u_bwd_line (
       .clk_i,
-      .we_i   (pb0),
-      .waddr_i(LAW'(b0_x)),
-      .wdata_i(bwd_wr),
+      .we_i   (bwd_we),
+      .waddr_i(LAW'(bwd_wa)),
+      .wdata_i(bwd_wd),
       .re_i   (bwd_re),
       .raddr_i(LAW'(bwd_ra)),
       .rdata_o(bwd_rd)

@@ -15,6 +15,7 @@ csgm_cost_fold.sv
 csgm_sgm_path.sv
 csgm_lane_sel.sv
 csgm_lane_acc.sv
+csgm_line_wreg.sv
 csgm_path_min.sv
 csgm_p2_table.sv
 csgm_stripe_rev.sv
