@@ -207,6 +207,42 @@ module csgm_aggregate #(
       end
     end
     assign base0 = DispCountW'(32'(g0_q) * L);
+    // Q (F >= 2): the beat one cycle after F0, in the vertical and diagonal path units' register
+    // (their Stages = 2): the L-lane minimum, the running minimum, the line-buffer word and the
+    // forward sum come from there, advancing with ce_f as F0 does.  F = 1: Q is F0.
+    localparam int VS = (F > 1) ? 2 : 1;   // Stages of the T, TL, TR units
+    logic          q_v, q_fire, pq, eolq;
+    logic [GW-1:0] gq;
+    logic [7:0]    gq8;
+    logic [CB-1:0] clq, crq;
+    logic [XW-1:0] xq;
+    if (F > 1) begin : g_q
+      always_ff @(posedge clk_i) begin
+        if (!rst_ni) q_v <= 1'b0;
+        else if (ce_f) q_v <= f0;
+      end
+      always_ff @(posedge clk_i) begin
+        if (f0) begin
+          gq  <= g0_q;
+          gq8 <= g0_q8;
+          clq <= cl0_q;
+          crq <= cr0_q;
+          eolq <= eol0_q;
+          xq  <= x0_q;
+        end
+      end
+      assign q_fire = q_v && ce_f;
+    end else begin : g_q_is_f0
+      assign q_v    = v0_q;
+      assign q_fire = f0;
+      assign gq     = g0_q;
+      assign gq8    = g0_q8;
+      assign clq    = cl0_q;
+      assign crq    = cr0_q;
+      assign eolq   = eol0_q;
+      assign xq     = x0_q;
+    end
+    assign pq = q_fire && 32'(gq) == F - 1;
     // the previous-row words: F = 1, word x+1 is read as pixel x enters; F >= 2 (read ahead), word
     // x+2 as the last beat of pixel x enters, and taken into nx as that beat leaves F0: pixel x+1's
     // beats then find their TR word in a register, and the P2e of every forward path is known (and
@@ -220,7 +256,7 @@ module csgm_aggregate #(
     logic [XW-1:0]  fwd_wa;
     logic [LBW-1:0] fwd_wd;
     csgm_line_wreg #(.Width(LBW), .XW(XW), .Reg(F > 1)) u_fwd_wreg (
-      .clk_i, .rst_ni, .we_i(pf0), .waddr_i(x0_q), .wdata_i(fwd_wr),
+      .clk_i, .rst_ni, .we_i(pq), .waddr_i(xq), .wdata_i(fwd_wr),
       .we_o(fwd_we), .waddr_o(fwd_wa), .wdata_o(fwd_wd));
     csgm_ram_sdp #(.Depth(MaxWidth), .Width(LBW), .MemStyle(csgm_params_pkg::MemPathLines)) u_fwd_line (
       .clk_i,
@@ -322,17 +358,27 @@ module csgm_aggregate #(
       .cost_i(c0_q), .prev_i(p_lr), .prev_min_i(m_prev_lr),
       .lane_base_i(base0), .nb_lo_i(lo_lr), .nb_hi_i(hi_lr), .valid_i(!sol0_q),
       .p1_i, .p2e_i(fp2e[PLR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_lr), .min_o(m_lr));
-    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_t (
-      .clk_i, .ce_i(f0),
+    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(VS), .Lanes(L)) u_t (
+      .clk_i, .ce_i(ce_f),
       .cost_i(c0_q), .prev_i(p_t), .prev_min_i(t_r1_q[PV +: PathCostW]),
       .lane_base_i(base0), .nb_lo_i(lo_t), .nb_hi_i(hi_t), .valid_i(!row00_q),
       .p1_i, .p2e_i(fp2e[PT*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_t), .min_o(m_t));
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_lr (
       .clk_i, .en_i(f0), .g_i(g0_q), .l_i(l_lr), .min_i(m_lr), .full_o(v_lr), .min_o(n_lr));
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_t (
-      .clk_i, .en_i(f0), .g_i(g0_q), .l_i(l_t), .min_i(m_t), .full_o(v_t), .min_o(n_t));
+      .clk_i, .en_i(q_fire), .g_i(gq), .l_i(l_t), .min_i(m_t), .full_o(v_t), .min_o(n_t));
 
-    logic [L*FwdCostW-1:0] fsum;   // the beat's lanes of F
+    logic [L*FwdCostW-1:0] fsum;   // the beat's lanes of F (in Q)
+    logic [PVL-1:0]        l_lr_s; // L_LR of the beat in Q
+    if (F > 1) begin : g_lr_q
+      logic [PVL-1:0] l_lr_q;
+      always_ff @(posedge clk_i) begin
+        if (f0) l_lr_q <= l_lr;
+      end
+      assign l_lr_s = l_lr_q;
+    end else begin : g_lr_now
+      assign l_lr_s = l_lr;
+    end
     if (P8) begin : g_diag_fwd
       logic [7:0]    g_r2_q;
       logic [PE-1:0] tl_rd, tr_rd, tl_r1_q, tl_r2_q;
@@ -348,21 +394,21 @@ module csgm_aggregate #(
         .vec_i(tl_r2_q[PV-1:0]), .g_i(g0_q), .grp_o(p_tl), .lo_o(lo_tl), .hi_o(hi_tl));
       csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_tr (
         .vec_i(tr_rd[PV-1:0]), .g_i(g0_q), .grp_o(p_tr), .lo_o(lo_tr), .hi_o(hi_tr));
-      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_tl (
-        .clk_i, .ce_i(f0),
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(VS), .Lanes(L)) u_tl (
+        .clk_i, .ce_i(ce_f),
         .cost_i(c0_q), .prev_i(p_tl), .prev_min_i(tl_r2_q[PV +: PathCostW]),
         .lane_base_i(base0), .nb_lo_i(lo_tl), .nb_hi_i(hi_tl), .valid_i(!row00_q && !sol0_q),
         .p1_i, .p2e_i(fp2e[PTL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_tl), .min_o(m_tl));
-      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_tr (
-        .clk_i, .ce_i(f0),
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(VS), .Lanes(L)) u_tr (
+        .clk_i, .ce_i(ce_f),
         .cost_i(c0_q), .prev_i(p_tr), .prev_min_i(tr_rd[PV +: PathCostW]),
         .lane_base_i(base0), .nb_lo_i(lo_tr), .nb_hi_i(hi_tr), .valid_i(!row00_q && !eol0_q),
         .p1_i, .p2e_i(fp2e[PTR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_tr), .min_o(m_tr));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_tl (
-        .clk_i, .en_i(f0), .g_i(g0_q), .l_i(l_tl), .min_i(m_tl), .full_o(v_tl), .min_o(n_tl));
+        .clk_i, .en_i(q_fire), .g_i(gq), .l_i(l_tl), .min_i(m_tl), .full_o(v_tl), .min_o(n_tl));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_tr (
-        .clk_i, .en_i(f0), .g_i(g0_q), .l_i(l_tr), .min_i(m_tr), .full_o(v_tr), .min_o(n_tr));
-      assign fwd_wr = {g0_q8, n_tr, v_tr, n_t, v_t, n_tl, v_tl};
+        .clk_i, .en_i(q_fire), .g_i(gq), .l_i(l_tr), .min_i(m_tr), .full_o(v_tr), .min_o(n_tr));
+      assign fwd_wr = {gq8, n_tr, v_tr, n_t, v_t, n_tl, v_tl};
       always_ff @(posedge clk_i) begin
         if (pf0) begin
           g_r2_q  <= g_r1_q;
@@ -372,7 +418,7 @@ module csgm_aggregate #(
       end
       always_comb begin
         for (int d = 0; d < L; d++) begin
-          fsum[d*FwdCostW +: FwdCostW] = FwdCostW'(l_lr[d*PathCostW +: PathCostW]) +
+          fsum[d*FwdCostW +: FwdCostW] = FwdCostW'(l_lr_s[d*PathCostW +: PathCostW]) +
                                          FwdCostW'(l_tl[d*PathCostW +: PathCostW]) +
                                          FwdCostW'(l_t[d*PathCostW +: PathCostW]) +
                                          FwdCostW'(l_tr[d*PathCostW +: PathCostW]);
@@ -382,17 +428,17 @@ module csgm_aggregate #(
       logic unused_eol0;   // only TR needs the row end (and TL the step)
       assign unused_eol0 = eol0_q ^ (^st_tl) ^ (^st_tr) ^ (^g_r1_q);   // (F > 1: T's step from cap)
       assign st_tl = '0;
-      assign fwd_wr = {g0_q8, n_t, v_t};
+      assign fwd_wr = {gq8, n_t, v_t};
       always_comb begin
         for (int d = 0; d < L; d++) begin
-          fsum[d*FwdCostW +: FwdCostW] = FwdCostW'(l_lr[d*PathCostW +: PathCostW]) +
+          fsum[d*FwdCostW +: FwdCostW] = FwdCostW'(l_lr_s[d*PathCostW +: PathCostW]) +
                                          FwdCostW'(l_t[d*PathCostW +: PathCostW]);
         end
       end
     end
     logic [0:0] unused_fmin;
     csgm_lane_acc #(.Width(FwdCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(1)) u_acc_f (
-      .clk_i, .en_i(f0), .g_i(g0_q), .l_i(fsum), .min_i(1'b0), .full_o(rs_fsum), .min_o(unused_fmin));
+      .clk_i, .en_i(q_fire), .g_i(gq), .l_i(fsum), .min_i(1'b0), .full_o(rs_fsum), .min_o(unused_fmin));
 
     always_ff @(posedge clk_i) begin
       if (pf0) begin
@@ -402,12 +448,12 @@ module csgm_aggregate #(
         t_r1_q  <= t_rd;
       end
     end
-    assign rs_valid  = v0_q && 32'(g0_q) == F - 1;
-    assign rs_g      = g0_q8;
-    assign rs_cl     = cl0_q;
-    assign rs_cr     = cr0_q;
-    assign rs_eol    = eol0_q;
-    assign fwd_empty = !v0_q;
+    assign rs_valid  = q_v && 32'(gq) == F - 1;
+    assign rs_g      = gq8;
+    assign rs_cl     = clq;
+    assign rs_cr     = crq;
+    assign rs_eol    = eolq;
+    assign fwd_empty = !v0_q && !q_v;
   end else begin : g_wave
     // the K-row wavefront: path units LR (P), TL (Q), T (V), TR (R) of csgm_interleave_paths
     logic [4*8-1:0]         w_steps;
@@ -643,6 +689,33 @@ module csgm_aggregate #(
     assign c_take = ce_b;
     assign b0     = vc_q && ce_b;
     assign pb0    = b0 && 32'(gb0) == F - 1;   // the pixel's last beat
+    // B1 (F >= 2): the beat in the B, BR, BL units' register (their Stages = 2, advancing with
+    // ce_b): their minima, running minima and line-buffer word come from there.  F = 1: the path stage.
+    localparam int BVS = (F > 1) ? 2 : 1;
+    logic          bq_fire, pbq;
+    logic [GW-1:0] gbq;
+    logic [7:0]    gbq8;
+    logic [XW-1:0] xbq;
+    if (F > 1) begin : g_b1
+      logic [GW-1:0] gb1_q;
+      logic [7:0]    gbg1_q;
+      always_ff @(posedge clk_i) begin
+        if (b0) begin
+          gb1_q  <= gb0;
+          gbg1_q <= gb;
+        end
+      end
+      assign bq_fire = vb1_q && ce_b;
+      assign gbq     = gb1_q;
+      assign gbq8    = gbg1_q;
+      assign xbq     = x1_q;
+    end else begin : g_b1_is_b0
+      assign bq_fire = b0;
+      assign gbq     = gb0;
+      assign gbq8    = gb;
+      assign xbq     = b0_x;
+    end
+    assign pbq = bq_fire && 32'(gbq) == F - 1;
     // the row-below line buffer: F = 1, word x-1 is read as pixel x's beat enters the C registers
     // (in step with it); F >= 2 (read ahead, as the forward section's), word x-2 as the last beat of
     // pixel x enters them, and taken into bnx as that beat leaves the path stage: BL's word comes from
@@ -657,7 +730,7 @@ module csgm_aggregate #(
     logic [XW-1:0]  bwd_wa;
     logic [LBW-1:0] bwd_wd;
     csgm_line_wreg #(.Width(LBW), .XW(XW), .Reg(F > 1)) u_bwd_wreg (
-      .clk_i, .rst_ni, .we_i(pb0), .waddr_i(b0_x), .wdata_i(bwd_wr),
+      .clk_i, .rst_ni, .we_i(pbq), .waddr_i(xbq), .wdata_i(bwd_wr),
       .we_o(bwd_we), .waddr_o(bwd_wa), .wdata_o(bwd_wd));
     csgm_ram_sdp #(.Depth(MaxWidth), .Width(LBW), .MemStyle(csgm_params_pkg::MemPathLines)) u_bwd_line (
       .clk_i,
@@ -757,18 +830,18 @@ module csgm_aggregate #(
       .cost_i(cb), .prev_i(p_rl), .prev_min_i(m_prev_rl),
       .lane_base_i(base_b), .nb_lo_i(lo_rl), .nb_hi_i(hi_rl), .valid_i(!sol_b),
       .p1_i, .p2e_i(bp2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_rl), .min_o(m_rl));
-    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_b (
-      .clk_i, .ce_i(b0),
+    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(BVS), .Lanes(L)) u_b (
+      .clk_i, .ce_i(ce_b),
       .cost_i(cb), .prev_i(p_b), .prev_min_i(b_r1_q[PV +: PathCostW]),
       .lane_base_i(base_b), .nb_lo_i(lo_b), .nb_hi_i(hi_b), .valid_i(below),
       .p1_i, .p2e_i(bp2e[PB*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_b), .min_o(m_b));
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_rl (
       .clk_i, .en_i(b0), .g_i(gb0), .l_i(l_rl), .min_i(m_rl), .full_o(v_rl), .min_o(n_rl));
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_b (
-      .clk_i, .en_i(b0), .g_i(gb0), .l_i(l_b), .min_i(m_b), .full_o(v_b), .min_o(n_b));
+      .clk_i, .en_i(bq_fire), .g_i(gbq), .l_i(l_b), .min_i(m_b), .full_o(v_b), .min_o(n_b));
 
     // B1: the backward paths and F (the beat's lanes)
-    logic [PVL-1:0]              l_rl1_q, l_b1_q;
+    logic [PVL-1:0]              l_rl1_q, l_b1;
     logic [L*FwdCostW-1:0]       f1_q;
     logic [XW-1:0]               x1_q;
     logic [YW-1:0]               y1_q;
@@ -782,7 +855,6 @@ module csgm_aggregate #(
       end
       if (b0) begin
         l_rl1_q  <= l_rl;
-        l_b1_q   <= l_b;
         f1_q     <= fb;
         x1_q     <= b0_x;
         y1_q     <= b0_y;
@@ -790,11 +862,22 @@ module csgm_aggregate #(
       end
     end
 
+    // B's L in B1: F >= 2 the unit's own register, F = 1 registered here
+    if (F > 1) begin : g_b1_unit
+      assign l_b1 = l_b;
+    end else begin : g_b1_reg
+      logic [PVL-1:0] l_b1_q;
+      always_ff @(posedge clk_i) begin
+        if (b0) l_b1_q <= l_b;
+      end
+      assign l_b1 = l_b1_q;
+    end
+
     // sum over the paths (lanes >= num_disp are 0: every path lane there is 0)
     if (P8) begin : g_diag_bwd
       logic [7:0]    gb_r2_q;
       logic [PE-1:0] br_rd, bl_rd, br_r1_q, br_r2_q;
-      logic [PVL-1:0] l_br, l_bl, l_br1_q, l_bl1_q, p_br, p_bl;
+      logic [PVL-1:0] l_br, l_bl, l_br1, l_bl1, p_br, p_bl;
       logic [PathCostW-1:0] m_br, m_bl, lo_br, hi_br, lo_bl, hi_bl, n_br, n_bl;
       logic [PV-1:0] v_br, v_bl;
       assign br_rd = bsh_rd[2*PE +: PE];
@@ -806,51 +889,61 @@ module csgm_aggregate #(
         .vec_i(br_r2_q[PV-1:0]), .g_i(gb0), .grp_o(p_br), .lo_o(lo_br), .hi_o(hi_br));
       csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_bl (
         .vec_i(bl_rd[PV-1:0]), .g_i(gb0), .grp_o(p_bl), .lo_o(lo_bl), .hi_o(hi_bl));
-      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_br (
-        .clk_i, .ce_i(b0),
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(BVS), .Lanes(L)) u_br (
+        .clk_i, .ce_i(ce_b),
         .cost_i(cb), .prev_i(p_br), .prev_min_i(br_r2_q[PV +: PathCostW]),
         .lane_base_i(base_b), .nb_lo_i(lo_br), .nb_hi_i(hi_br), .valid_i(below && !sol_b),
         .p1_i, .p2e_i(bp2e[PBR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_br), .min_o(m_br));
-      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_bl (
-        .clk_i, .ce_i(b0),
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(BVS), .Lanes(L)) u_bl (
+        .clk_i, .ce_i(ce_b),
         .cost_i(cb), .prev_i(p_bl), .prev_min_i(bl_rd[PV +: PathCostW]),
         .lane_base_i(base_b), .nb_lo_i(lo_bl), .nb_hi_i(hi_bl), .valid_i(below && !eol_b),
         .p1_i, .p2e_i(bp2e[PBL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_bl), .min_o(m_bl));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_br (
-        .clk_i, .en_i(b0), .g_i(gb0), .l_i(l_br), .min_i(m_br), .full_o(v_br), .min_o(n_br));
+        .clk_i, .en_i(bq_fire), .g_i(gbq), .l_i(l_br), .min_i(m_br), .full_o(v_br), .min_o(n_br));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_bl (
-        .clk_i, .en_i(b0), .g_i(gb0), .l_i(l_bl), .min_i(m_bl), .full_o(v_bl), .min_o(n_bl));
-      assign bwd_wr = {gb, n_br, v_br, n_b, v_b, n_bl, v_bl};
+        .clk_i, .en_i(bq_fire), .g_i(gbq), .l_i(l_bl), .min_i(m_bl), .full_o(v_bl), .min_o(n_bl));
+      assign bwd_wr = {gbq8, n_br, v_br, n_b, v_b, n_bl, v_bl};
       always_ff @(posedge clk_i) begin
         if (pb0) begin
           gb_r2_q <= gb_r1_q;
           br_r2_q <= br_r1_q;
           br_r1_q <= br_rd;
         end
-        if (b0) begin
-          l_br1_q <= l_br;
-          l_bl1_q <= l_bl;
+      end
+      if (F > 1) begin : g_d1_unit   // BR's and BL's L in B1
+        assign l_br1 = l_br;
+        assign l_bl1 = l_bl;
+      end else begin : g_d1_reg
+        logic [PVL-1:0] l_br1_q, l_bl1_q;
+        always_ff @(posedge clk_i) begin
+          if (b0) begin
+            l_br1_q <= l_br;
+            l_bl1_q <= l_bl;
+          end
         end
+        assign l_br1 = l_br1_q;
+        assign l_bl1 = l_bl1_q;
       end
       always_comb begin
         for (int d = 0; d < L; d++) begin
           ssum[d*AggCostW +: AggCostW] = AggCostW'(f1_q[d*FwdCostW +: FwdCostW]) +
                                          AggCostW'(l_rl1_q[d*PathCostW +: PathCostW]) +
-                                         AggCostW'(l_br1_q[d*PathCostW +: PathCostW]) +
-                                         AggCostW'(l_b1_q[d*PathCostW +: PathCostW]) +
-                                         AggCostW'(l_bl1_q[d*PathCostW +: PathCostW]);
+                                         AggCostW'(l_br1[d*PathCostW +: PathCostW]) +
+                                         AggCostW'(l_b1[d*PathCostW +: PathCostW]) +
+                                         AggCostW'(l_bl1[d*PathCostW +: PathCostW]);
         end
       end
     end else begin : g_axis_bwd
       logic unused_eol_b;  // only BL needs the row end (and BR, BL the steps)
       assign unused_eol_b = eol_b;
       assign sb_br = '0;
-      assign bwd_wr = {gb, n_b, v_b};
+      assign bwd_wr = {gbq8, n_b, v_b};
       always_comb begin
         for (int d = 0; d < L; d++) begin
           ssum[d*AggCostW +: AggCostW] = AggCostW'(f1_q[d*FwdCostW +: FwdCostW]) +
                                          AggCostW'(l_rl1_q[d*PathCostW +: PathCostW]) +
-                                         AggCostW'(l_b1_q[d*PathCostW +: PathCostW]);
+                                         AggCostW'(l_b1[d*PathCostW +: PathCostW]);
         end
       end
     end
