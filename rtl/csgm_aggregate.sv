@@ -138,6 +138,7 @@ module csgm_aggregate #(
   logic [CB-1:0]   rs_cl, rs_cr;
   logic [7:0]      rs_g;
   logic [MaxDisp*FwdCostW-1:0] rs_fsum;   // F in full (stored as fstore below)
+  logic [FwdCostW-1:0] rs_fmin;   // folded: min over the active lanes of rs_fsum, formed over the beats
   logic            v1_q, rev_in_ready;
   assign ce_r    = !v1_q || rev_in_ready;
   assign rs_fire = rs_valid && ce_r;
@@ -436,9 +437,27 @@ module csgm_aggregate #(
         end
       end
     end
-    logic [0:0] unused_fmin;
-    csgm_lane_acc #(.Width(FwdCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(1)) u_acc_f (
-      .clk_i, .en_i(q_fire), .g_i(gq), .l_i(fsum), .min_i(1'b0), .full_o(rs_fsum), .min_o(unused_fmin));
+    // the pixel's F, and (lossy sums) its minimum over the active lanes as a running minimum of
+    // each beat's L-lane minimum
+    logic [FwdCostW-1:0] fbmin, fmin_run;
+    logic [MaxDisp*FwdCostW-1:0] f_full;
+    if (FQ && F > 1) begin : g_fbmin
+      localparam int NpL = 1 << ((L > 1) ? $clog2(L) : 1);
+      logic [FwdCostW-1:0] ft [1:2*NpL-1];
+      always_comb begin
+        for (int i = 0; i < NpL; i++) begin
+          ft[NpL + i] = (i < L && 32'(gq) * L + 32'(i) < 32'(num_disp_i)) ? fsum[(i % L)*FwdCostW +: FwdCostW] : '1;
+        end
+        for (int i = NpL - 1; i >= 1; i--) begin
+          ft[i] = (ft[2*i] < ft[2*i+1]) ? ft[2*i] : ft[2*i+1];
+        end
+        fbmin = ft[1];
+      end
+    end else begin : g_no_fbmin
+      assign fbmin = '0;
+    end
+    csgm_lane_acc #(.Width(FwdCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(FwdCostW)) u_acc_f (
+      .clk_i, .en_i(q_fire), .g_i(gq), .l_i(fsum), .min_i(fbmin), .full_o(f_full), .min_o(fmin_run));
 
     always_ff @(posedge clk_i) begin
       if (pf0) begin
@@ -448,12 +467,48 @@ module csgm_aggregate #(
         t_r1_q  <= t_rd;
       end
     end
-    assign rs_valid  = q_v && 32'(gq) == F - 1;
-    assign rs_g      = gq8;
-    assign rs_cl     = clq;
-    assign rs_cr     = crq;
-    assign rs_eol    = eolq;
-    assign fwd_empty = !v0_q && !q_v;
+    if (FQ && F > 1) begin : g_z
+      // Z (lossy sums, folded): the pixel's F and its minimum registered after its last beat in Q;
+      // the subtract and clamp of the quantiser work from there
+      logic z_v, eolz;
+      logic [MaxDisp*FwdCostW-1:0] fz_q;
+      logic [FwdCostW-1:0] mz_q;
+      logic [7:0]    gz8;
+      logic [CB-1:0] clz, crz;
+      always_ff @(posedge clk_i) begin
+        if (!rst_ni) z_v <= 1'b0;
+        else if (ce_f) z_v <= pq;
+      end
+      always_ff @(posedge clk_i) begin
+        if (pq) begin
+          fz_q <= f_full;
+          mz_q <= fmin_run;
+          gz8  <= gq8;
+          clz  <= clq;
+          crz  <= crq;
+          eolz <= eolq;
+        end
+      end
+      assign rs_valid  = z_v;
+      assign rs_fsum   = fz_q;
+      assign rs_fmin   = mz_q;
+      assign rs_g      = gz8;
+      assign rs_cl     = clz;
+      assign rs_cr     = crz;
+      assign rs_eol    = eolz;
+      assign fwd_empty = !v0_q && !q_v && !z_v;
+    end else begin : g_no_z
+      logic [FwdCostW-1:0] unused_fmin;
+      assign unused_fmin = fmin_run;
+      assign rs_valid  = q_v && 32'(gq) == F - 1;
+      assign rs_fsum   = f_full;
+      assign rs_fmin   = '0;
+      assign rs_g      = gq8;
+      assign rs_cl     = clq;
+      assign rs_cr     = crq;
+      assign rs_eol    = eolq;
+      assign fwd_empty = !v0_q && !q_v;
+    end
   end else begin : g_wave
     // the K-row wavefront: path units LR (P), TL (Q), T (V), TR (R) of csgm_interleave_paths
     logic [4*8-1:0]         w_steps;
@@ -491,6 +546,7 @@ module csgm_aggregate #(
       else if (rs_fire) rx_q <= (rx_q == width_i - XW'(1)) ? '0 : rx_q + XW'(1);
     end
     assign rs_eol    = rx_q == width_i - XW'(1);
+    assign rs_fmin   = '0;   // never folded: the quantiser forms its minimum
     assign fwd_empty = w_idle;
   end
 
@@ -499,7 +555,7 @@ module csgm_aggregate #(
   if (FQ) begin : g_fwd_quant
     localparam int Np = 1 << $clog2(MaxDisp);
     logic [FwdCostW-1:0] t [1:2*Np-1];
-    logic [FwdCostW-1:0] fdiff;
+    logic [FwdCostW-1:0] fdiff, fm;
     always_comb begin
       for (int i = 0; i < Np; i++) begin
         t[Np + i] = (i < MaxDisp && 32'(i) < 32'(num_disp_i)) ? rs_fsum[(i % MaxDisp)*FwdCostW +: FwdCostW] : '1;
@@ -507,15 +563,18 @@ module csgm_aggregate #(
       for (int i = Np - 1; i >= 1; i--) begin
         t[i] = (t[2*i] < t[2*i+1]) ? t[2*i] : t[2*i+1];
       end
-      fstore[MaxDisp*FwdBits +: FwdCostW] = t[1];
+      fm = (F > 1) ? rs_fmin : t[1];   // folded: formed over the beats (g_raster.g_z)
+      fstore[MaxDisp*FwdBits +: FwdCostW] = fm;
       for (int d = 0; d < MaxDisp; d++) begin
-        fdiff = (rs_fsum[d*FwdCostW +: FwdCostW] - t[1]) >> FwdShift;
+        fdiff = (rs_fsum[d*FwdCostW +: FwdCostW] - fm) >> FwdShift;
         if (32'(d) >= 32'(num_disp_i))        fstore[d*FwdBits +: FwdBits] = '0;
         else if (fdiff > FwdCostW'((1 << FwdBits) - 1)) fstore[d*FwdBits +: FwdBits] = '1;
         else                                  fstore[d*FwdBits +: FwdBits] = fdiff[FwdBits-1:0];
       end
     end
   end else begin : g_fwd_full
+    logic [FwdCostW-1:0] unused_rs_fmin;
+    assign unused_rs_fmin = rs_fmin;
     assign fstore = rs_fsum;
   end
 
