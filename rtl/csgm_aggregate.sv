@@ -751,6 +751,7 @@ module csgm_aggregate #(
     // B1 (F >= 2): the beat in the B, BR, BL units' register (their Stages = 2, advancing with
     // ce_b): their minima, running minima and line-buffer word come from there.  F = 1: the path stage.
     localparam int BVS = (F > 1) ? 2 : 1;
+    logic [XW-1:0] x1_q;   // the beat's position in B1 (registered with the other B1 fields below)
     logic          bq_fire, pbq;
     logic [GW-1:0] gbq;
     logic [7:0]    gbq8;
@@ -902,7 +903,6 @@ module csgm_aggregate #(
     // B1: the backward paths and F (the beat's lanes)
     logic [PVL-1:0]              l_rl1_q, l_b1;
     logic [L*FwdCostW-1:0]       f1_q;
-    logic [XW-1:0]               x1_q;
     logic [YW-1:0]               y1_q;
     logic [csgm_pkg::FlagsW-1:0] flags1_q;
     always_ff @(posedge clk_i) begin
