@@ -1,5 +1,4 @@
-// The per-pixel half of stage `lr_check` (docs/fixed_point.md s8), shared by csgm_lr_check and
-// csgm_lr_check_fold: the history of the last MaxDisp final right disparities, the delay line of
+// The per-pixel half of stage `lr_check` (docs/fixed_point.md s8), used by csgm_lr_check_fold: the history of the last MaxDisp final right disparities, the delay line of
 // the left words (MaxDisp-1 steps), the check and the output register, and the flush after a
 // frame.  The caller owns the window of running minima and gives one *step* per pixel: pix_i with
 // the pixel's left word and dr_i = its final dR(x) (slot 0 of the window after the pixel).

@@ -1,10 +1,10 @@
-// Stage `lr_check`, lane-folded (issue 14, docs/rtl.md "Folded cost and LR check"): the output of
-// csgm_lr_check, bit for bit and in the same order (backward order, one word per pixel, the same
-// MaxDisp-1 flush steps after the pixel with the end-of-frame flag), from a beat stream of
+// Stage `lr_check` for every F (issue 14, docs/rtl.md "Folded cost and LR check"; at F = 1 the
+// unfolded stage, which replaced the former csgm_lr_check bit for bit and in its order: backward
+// order, one word per pixel, MaxDisp-1 flush steps after the pixel with the end-of-frame flag), from a beat stream of
 // F = MaxDisp / Lanes beats per pixel: beat g carries S(x, d) of d = g*Lanes .. g*Lanes + Lanes-1
 // (lane i at [i*AggCostW +: AggCostW]) and the pixel's word, d*, confidence, x, flags repeated.
 //
-// Window of running minima (csgm_lr_check's, MaxDisp slots): slot j <- min(old slot j+1, S(x, j))
+// Window of running minima (MaxDisp slots): slot j <- min(old slot j+1, S(x, j))
 // for j < num_disp (old slot j+1 empty at a row start and for j = MaxDisp-1).  Beat g updates the
 // slots g*L .. g*L+L-1 with L compares (csgm_argmin of 2, the unfolded module's tie rule: the new,
 // lower d wins) and reads the old slots g*L+1 .. g*L+L, which no earlier beat of the pixel wrote.
@@ -12,11 +12,11 @@
 // (g*L + p) mod MaxDisp, so lane i always reads positions i+1 and writes position MaxDisp-L+i, with
 // no multiplexer; at g = F-1 position L (slot 0, already new) is masked as the empty slot MaxDisp.
 //
-// Per pixel (csgm_lr_check_eval, shared with csgm_lr_check): one step on beat 0, with the left
+// Per pixel (csgm_lr_check_eval): one step on beat 0, with the left
 // word and dR(x) = slot 0 after beat 0; the flush starts with the last beat of the end-of-frame
 // pixel.  Schedule: one beat per cycle sustained (in_ready_o = the output not held and no flush),
 // a pixel every F cycles.  Latency: a pixel's word leaves MaxDisp-1 steps after its beat 0, plus
-// two register stages (as csgm_lr_check's, counted in steps: the following pixels' beat 0s or
+// two register stages (counted in steps: the following pixels' beat 0s or
 // the flush steps).
 module csgm_lr_check_fold #(
   parameter int MaxDisp    = csgm_params_pkg::MaxDisp,

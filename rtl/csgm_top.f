@@ -27,7 +27,6 @@ csgm_wta.sv
 csgm_wta_word.sv
 csgm_wta_fold.sv
 csgm_lr_check_eval.sv
-csgm_lr_check.sv
 csgm_lr_check_fold.sv
 csgm_reorder.sv
 csgm_fill.sv

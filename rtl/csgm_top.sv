@@ -369,9 +369,9 @@ module csgm_top #(
       .out_conf_o(wt_conf), .out_s_o(wt_s), .out_x_o(wt_x), .out_flags_o(wt_f)
     );
   end
-  // the LR check: csgm_lr_check_fold for every F (with F = 1 it is csgm_lr_check's logic: 615 / 603
-  // LUT, 2,819 ps both on the xc7 model for small); outside a generate block, where Icarus 11's
-  // 4-state simulation gives X words from csgm_lr_check's per-slot generate loops (RtlIcarusX)
+  // the LR check: csgm_lr_check_fold for every F (at F = 1 the former csgm_lr_check's logic: 615 /
+  // 603 LUT, 2,819 ps both on the xc7 model for small); outside a generate block, where Icarus 11's
+  // 4-state simulation gave X words from csgm_lr_check's per-slot generate loops (RtlIcarusX)
   csgm_lr_check_fold u_lr_check (
     .clk_i, .rst_ni, .num_disp_i(r_nd_q), .lr_check_i(r_lr_q), .lr_tol_i(r_tol_q),
     .in_valid_i(wt_v), .in_ready_o(wt_r), .in_word_i(wt_word), .in_dint_i(wt_dint),

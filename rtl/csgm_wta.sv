@@ -1,6 +1,6 @@
 // Stage `wta` (docs/fixed_point.md s7): winner takes all (equal cost: lowest disparity wins), the
 // uniqueness test, the confidence and the fixed-point parabola subpixel step.  S is passed on for
-// the right view of csgm_lr_check.
+// the right view of the LR check (csgm_lr_check_fold).
 //
 // Pipeline (global stall: every register on ce, one pixel per clock), each stage a short path:
 //   input register

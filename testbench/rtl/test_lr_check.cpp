@@ -1,7 +1,8 @@
-// LrCheckRtl: csgm_lr_check against csgm::lr_check (small configuration) on the model's WTA tokens.
+// LrCheckRtl: csgm_lr_check_fold at F = 1 (the LR check of every core; small configuration) against
+// csgm::lr_check on the model's WTA tokens.
 #include <gtest/gtest.h>
 
-#include "Vcsgm_lr_check_small.h"
+#include "Vcsgm_lr_check_fold_small.h"
 #include "bits.hpp"
 #include "csgm_test_env.hpp"
 #include "frame_runner.hpp"
@@ -11,7 +12,7 @@
 namespace {
 
 using Cfg = csgm::params::Small;
-using Top = Vcsgm_lr_check_small;
+using Top = Vcsgm_lr_check_fold_small;
 using namespace csgm::rtl;
 constexpr int D = Cfg::MaxDisp, A = Cfg::AggCostW;
 
