@@ -635,13 +635,13 @@ module csgm_aggregate #(
   logic [csgm_pkg::FlagsW-1:0] s_flags;
   assign ce_b   = !out_valid_q || out_ready_i;
   assign ce_c   = !vc_q || c_take;
+  logic ce_c0;   // the beat register C0 (F >= 2) takes a beat; F = 1: ce_c
   // lane folding: the stripe buffer's word of a pixel stays at its output for the pixel's F beats
   // (gc_q: the beat made from it next); it is taken (a_fire) with the last
   logic [GW-1:0] gc_q;
-  logic          c_last, c_beat, c_first;
+  logic          c_last, c_beat;
   assign c_last  = 32'(gc_q) == F - 1;
-  assign c_beat  = a_valid && ce_c;
-  assign c_first = c_beat && gc_q == '0;
+  assign c_beat  = a_valid && ce_c0;
   assign a_fire  = c_beat && c_last;
   if (F > 1) begin : g_c_beats
     always_ff @(posedge clk_i) begin
@@ -717,6 +717,55 @@ module csgm_aggregate #(
     end
   end
 
+  // C0 (F >= 2): the beat's costs, F' and fields registered once more before the C registers, so
+  // that the popcounts and the RL minimum's part of U (csgm_path_min, formed as a beat enters the
+  // C registers) are in different cycles.  F = 1: wires.
+  logic                        ci_valid, ci_take, ci_first;
+  logic [L*CostW-1:0]          ci_cost;
+  logic [L*FwdCostW-1:0]       ci_f;
+  logic [GW-1:0]               ci_g;
+  logic [7:0]                  ci_grey;
+  logic [XW-1:0]               ci_x;
+  logic [YW-1:0]               ci_y;
+  logic [csgm_pkg::FlagsW-1:0] ci_flags;
+  logic                        ci_row0;
+  if (F > 1) begin : g_c0
+    logic vc0_q;
+    assign ce_c0 = !vc0_q || ce_c;
+    always_ff @(posedge clk_i) begin
+      if (!rst_ni) vc0_q <= 1'b0;
+      else if (ce_c0) vc0_q <= a_valid;
+    end
+    always_ff @(posedge clk_i) begin
+      if (c_beat) begin
+        ci_cost  <= cost_a;
+        ci_f     <= fexp_g;
+        ci_g     <= gc_q;
+        ci_grey  <= a_g;
+        ci_x     <= a_x;
+        ci_y     <= a_y;
+        ci_flags <= a_flags;
+        ci_row0  <= a_row0;
+      end
+    end
+    assign ci_valid = vc0_q;
+  end else begin : g_c0_wires
+    assign ce_c0    = ce_c;
+    assign ci_valid = a_valid;
+    assign ci_cost  = cost_a;
+    assign ci_f     = fexp_g;
+    assign ci_g     = gc_q;
+    assign ci_grey  = a_g;
+    assign ci_x     = a_x;
+    assign ci_y     = a_y;
+    assign ci_flags = a_flags;
+    assign ci_row0  = a_row0;
+  end
+  assign ci_take  = ci_valid && ce_c;
+  assign ci_first = ci_take && ci_g == '0;   // (used where F >= 2: the backward P2e)
+  logic unused_ci_first;
+  assign unused_ci_first = ci_first;
+
   logic [L*CostW-1:0]          cb;
   logic [L*FwdCostW-1:0]       fb;
   logic [GW-1:0]               gb0;   // beat index of the path stage's beat
@@ -727,19 +776,19 @@ module csgm_aggregate #(
   logic                        b0_row0;
   always_ff @(posedge clk_i) begin
     if (!rst_ni) vc_q <= 1'b0;
-    else if (ce_c) vc_q <= a_valid;
+    else if (ce_c) vc_q <= ci_valid;
   end
   always_ff @(posedge clk_i) begin
     if (a_fire) win_q <= win_d;
-    if (c_beat) begin
-      cb       <= cost_a;
-      fb       <= fexp_g;
-      gb0      <= gc_q;
-      gb       <= a_g;
-      b0_x     <= a_x;
-      b0_y     <= a_y;
-      b0_flags <= a_flags;
-      b0_row0  <= a_row0;
+    if (ci_take) begin
+      cb       <= ci_cost;
+      fb       <= ci_f;
+      gb0      <= ci_g;
+      gb       <= ci_grey;
+      b0_x     <= ci_x;
+      b0_y     <= ci_y;
+      b0_flags <= ci_flags;
+      b0_row0  <= ci_row0;
     end
   end
 
@@ -812,7 +861,7 @@ module csgm_aggregate #(
       assign bsh_rd = bnx_q;
       assign bl_src = bnx_q;   // from a register, as the forward section's
     end else begin : g_bwd_read_at_pixel
-      assign bwd_re = c_first;
+      assign bwd_re = c_beat && gc_q == '0;
       assign bwd_ra = (a_x == '0) ? width_i - XW'(1) : a_x - XW'(1);
       assign bsh_rd = bwd_rd;
       assign bl_src = bwd_rd;
@@ -834,19 +883,19 @@ module csgm_aggregate #(
     logic [PathCostW-1:0] m_rl, m_b, lo_rl, hi_rl, lo_b, hi_b, n_rl, n_b;
     logic [PV-1:0] v_rl, v_b;
     // the adaptive P2 of the backward paths: F = 1 from the beat in the path stage; F >= 2 from the
-    // pixel whose first beat enters the C registers (c_first; its predecessors' greys: the previous
+    // pixel whose first beat enters the C registers (ci_first; its predecessors' greys: the previous
     // pixel in the path stage or done, the row below's words in the window, in bnx and at the RAM
     // output), registered (bp2e)
     logic [NumPaths*PathCostW-1:0] bp2e;
     logic [7:0] sb_g, sb_rl, sb_b, sb_br, sb_bl;   // the stepping pixel's grey; the steps' other
     if (F > 1) begin : g_bp2e_reg
       logic [NumPaths*PathCostW-1:0] bp2e_q;
-      assign sb_g  = a_g;
+      assign sb_g  = ci_grey;
       assign sb_rl = vc_q ? gb : gr_q;
       assign sb_b  = vc_q ? g_bwd_read_ahead.bnx_q[NV*PE +: 8] : gb_r1_q;
       assign sb_bl = bwd_rd[NV*PE +: 8];
       always_ff @(posedge clk_i) begin
-        if (c_first) bp2e_q <= p2e;
+        if (ci_first) bp2e_q <= p2e;
       end
       assign bp2e = bp2e_q;
     end else begin : g_bp2e_now
@@ -872,11 +921,11 @@ module csgm_aggregate #(
       logic [PVL-1:0]       la_sel, la_prev;
       logic [PathCostW-1:0] la_lo, la_hi;
       csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_la (
-        .vec_i(rl_q[PV-1:0]), .g_i(gc_q), .grp_o(la_sel), .lo_o(la_lo), .hi_o(la_hi));
-      assign la_prev = (gc_q == '0) ? v_rl[0 +: PVL] : la_sel;
+        .vec_i(rl_q[PV-1:0]), .g_i(ci_g), .grp_o(la_sel), .lo_o(la_lo), .hi_o(la_hi));
+      assign la_prev = (ci_g == '0) ? v_rl[0 +: PVL] : la_sel;
       csgm_path_min #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW),
                       .Lanes(L), .GW(GW)) u_min_rl (
-        .clk_i, .la_en_i(c_beat), .la_g_i(gc_q), .la_cost_i(cost_a), .la_prev_i(la_prev),
+        .clk_i, .la_en_i(ci_take), .la_g_i(ci_g), .la_cost_i(ci_cost), .la_prev_i(la_prev),
         .la_lo_i(la_lo), .la_hi_i(la_hi), .st_en_i(b0), .st_g_i(gb0),
         .st_c_top_i(cb[(L-1)*CostW +: CostW]), .st_hi_i(hi_rl), .st_valid_i(!sol_b), .p1_i,
         .p2e_i(bp2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .m_o(m_prev_rl));
@@ -1014,7 +1063,7 @@ module csgm_aggregate #(
     assign s_x       = x1_q;
     assign s_y       = y1_q;
     assign s_flags   = flags1_q;
-    assign bwd_empty = !vc_q && !vb1_q;
+    assign bwd_empty = !ci_valid && !vc_q && !vb1_q;
   end else begin : g_bwd_wave
     // RL (P), BR (Q), B (V), BL (R); each stripe a pass (its first row: the bottom-up paths restart)
     localparam int BPW = MaxDisp * FwdCostW + XW + YW + csgm_pkg::FlagsW;   // F expanded (fb)
@@ -1035,7 +1084,7 @@ module csgm_aggregate #(
     );
     assign bwd_empty = w_idle && !vc_q;
     logic unused_row0;   // the wavefront knows each pass's first row (and is never folded)
-    assign unused_row0 = b0_row0 ^ (^gb0) ^ c_first;
+    assign unused_row0 = b0_row0 ^ (^gb0);
     assign steps[PRL*8 +: 8] = w_steps[0*8 +: 8];
     assign steps[PB*8 +: 8]  = w_steps[2*8 +: 8];
     if (P8) begin : g_diag_ports
