@@ -83,24 +83,29 @@ module csgm_path_min #(
   end
 
   // ---- at the path stage: the running minima and m(p) ----------------------------------------
-  logic [W-1:0]         e0, ub, u_d, ur_q, jump;
-  logic [CostW-1:0]     cm_d, cmr_q;
+  // Beat 0 (never the last: F >= 2) starts the running minima, with group 0's candidate across its
+  // upper edge (e0); the last beat ends them into m(p).  The two are separate datapaths, so the
+  // loop through m_q is a minimum, a subtract and a minimum with the jump (no e0 in it).
+  logic [W-1:0]         e0, ub0, u_d, u_last, ur_q, jump;
+  logic [CostW-1:0]     cm_d, cm_last, cmr_q;
   logic [PathCostW-1:0] m_q;
   always_comb begin
-    e0   = (st_g_i == '0 && 32'(Lanes) < 32'(num_disp_i)) ? W'(st_c_top_i) + W'(st_hi_i) + W'(p1_i) : '1;
-    ub   = (e0 < u_q) ? e0 : u_q;
-    u_d  = (st_g_i == '0 || ub < ur_q) ? ub : ur_q;
-    cm_d = (st_g_i == '0 || cm_q < cmr_q) ? cm_q : cmr_q;
-    jump = W'(cm_d) + W'(p2e_i);
+    e0      = (32'(Lanes) < 32'(num_disp_i)) ? W'(st_c_top_i) + W'(st_hi_i) + W'(p1_i) : '1;
+    ub0     = (e0 < u_q) ? e0 : u_q;
+    u_last  = (u_q < ur_q) ? u_q : ur_q;
+    cm_last = (cm_q < cmr_q) ? cm_q : cmr_q;
+    u_d     = (st_g_i == '0) ? ub0 : u_last;
+    cm_d    = (st_g_i == '0) ? cm_q : cm_last;
+    jump    = W'(cm_last) + W'(p2e_i);
   end
   always_ff @(posedge clk_i) begin
     if (st_en_i) begin
       ur_q  <= u_d;
       cmr_q <= cm_d;
       if (32'(st_g_i) == F - 1) begin
-        if (!st_valid_i)            m_q <= PathCostW'(cm_d);
-        else if (u_d - W'(m_q) < jump) m_q <= PathCostW'(u_d - W'(m_q));
-        else                        m_q <= PathCostW'(jump);
+        if (!st_valid_i)                  m_q <= PathCostW'(cm_last);
+        else if (u_last - W'(m_q) < jump) m_q <= PathCostW'(u_last - W'(m_q));
+        else                              m_q <= PathCostW'(jump);
       end
     end
   end
