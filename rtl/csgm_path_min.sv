@@ -38,6 +38,8 @@ module csgm_path_min #(
   localparam int W  = PathCostW + 2;
   localparam int LV = $clog2(Lanes) > 0 ? $clog2(Lanes) : 1;
   localparam int Np = 1 << LV;
+  localparam int RL = LV / 2;     // levels of U's tree finished at the path stage
+  localparam int NR = 1 << RL;    // partial minima of U registered per beat
 
 `ifndef SYNTHESIS
 `ifndef __ICARUS__
@@ -73,13 +75,22 @@ module csgm_path_min #(
       ct[i] = (ct[2*i] < ct[2*i+1]) ? ct[2*i] : ct[2*i+1];
     end
   end
-  logic [W-1:0]     u_q;
+  // registered: the NR nodes of U's tree RL levels below its root (the tree is split between
+  // the entry and the path stage), and the beat's Cmin
+  logic [W-1:0]     up_q [NR];
   logic [CostW-1:0] cm_q;
   always_ff @(posedge clk_i) begin
     if (la_en_i) begin
-      u_q  <= ut[1];
+      for (int k = 0; k < NR; k++) up_q[k] <= ut[NR + k];
       cm_q <= ct[1];
     end
+  end
+  logic [W-1:0] us [1:2*NR-1];
+  logic [W-1:0] u_q;   // the beat's part of U
+  always_comb begin
+    for (int k = 0; k < NR; k++) us[NR + k] = up_q[k];
+    for (int i = NR - 1; i >= 1; i--) us[i] = (us[2*i] < us[2*i+1]) ? us[2*i] : us[2*i+1];
+    u_q = us[1];
   end
 
   // ---- at the path stage: the running minima and m(p) ----------------------------------------
