@@ -427,7 +427,7 @@ module csgm_aggregate #(
       end
     end else begin : g_axis_fwd
       logic unused_eol0;   // only TR needs the row end (and TL the step)
-      assign unused_eol0 = eol0_q ^ (^st_tl) ^ (^st_tr) ^ (^g_r1_q);   // (F > 1: T's step from cap)
+      assign unused_eol0 = eol0_q ^ (^st_tl) ^ (^st_tr);
       assign st_tl = '0;
       assign fwd_wr = {gq8, n_t, v_t};
       always_comb begin
@@ -609,6 +609,7 @@ module csgm_aggregate #(
 
   // ---- stripe buffer -------------------------------------------------------------------------
   logic                        a_valid, ce_c, a_fire;
+  logic                        ce_c0;   // the beat register C0 (F >= 2) takes a beat; F = 1: ce_c
   logic [SBW-1:0]              a_data;
   logic [XW-1:0]               a_x;
   logic [YW-1:0]               a_y;
@@ -620,7 +621,7 @@ module csgm_aggregate #(
                     .WriteRaster(1'b1), .MemStyle(csgm_params_pkg::MemStripe)) u_stripe (
     .clk_i, .rst_ni, .width_i, .height_i,
     .in_valid_i(v1_q), .in_ready_o(rev_in_ready), .in_data_i(sb_in_q),
-    .out_valid_o(a_valid), .out_ready_i(ce_c && c_last), .out_data_o(a_data), .out_x_o(a_x), .out_y_o(a_y),
+    .out_valid_o(a_valid), .out_ready_i(ce_c0 && c_last), .out_data_o(a_data), .out_x_o(a_x), .out_y_o(a_y),
     .out_flags_o(a_flags), .out_pass_row0_o(a_row0), .rd_fire_o(unused_rd_fire), .rd_x_o(unused_rd_x)
   );
 
@@ -635,7 +636,6 @@ module csgm_aggregate #(
   logic [csgm_pkg::FlagsW-1:0] s_flags;
   assign ce_b   = !out_valid_q || out_ready_i;
   assign ce_c   = !vc_q || c_take;
-  logic ce_c0;   // the beat register C0 (F >= 2) takes a beat; F = 1: ce_c
   // lane folding: the stripe buffer's word of a pixel stays at its output for the pixel's F beats
   // (gc_q: the beat made from it next); it is taken (a_fire) with the last
   logic [GW-1:0] gc_q;
