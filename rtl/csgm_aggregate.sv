@@ -87,6 +87,11 @@ module csgm_aggregate #(
   localparam int F   = MaxDisp / Lanes;
   localparam int GW  = (F > 1) ? $clog2(F) : 1;
   localparam int PVL = L * PathCostW;         // one lane group of a path vector
+  // F >= 4: the LR / RL candidates Ls(q) of a beat are formed as the beat before it enters (from
+  // registers only: the groups they need are two or more beats old), so neither csgm_path_min's
+  // entry nor the vector step selects a group or forms a candidate (docs/rtl.md "Lane folding")
+  localparam bit EC  = F >= 4;
+  localparam int CW2 = PathCostW + 2;         // width of a candidate
 
 `ifndef SYNTHESIS
 `ifndef __ICARUS__
@@ -187,6 +192,12 @@ module csgm_aggregate #(
     logic                     sol0_q, eol0_q, row00_q;
     logic [XW-1:0]            x0_q;
     logic [LBW-1:0]           fwd_rd, fwd_wr;
+    // the line-buffer write (F >= 2: a cycle after Q's last beat, when the minima are complete)
+    logic                     fwd_we_in;
+    logic [XW-1:0]            fwd_wa_in;
+    logic [LBW-1:0]           fwd_wd_in;
+    logic [NV*PathCostW-1:0]  mv_f;   // the vertical / diagonal units' lane minima (TL, T, TR)
+    logic                     fwd_q2_busy;
     logic [DispCountW-1:0]    base0;   // d of the beat's lane 0
     always_ff @(posedge clk_i) begin
       if (!rst_ni) v0_q <= 1'b0;
@@ -212,6 +223,7 @@ module csgm_aggregate #(
     // (their Stages = 2): the L-lane minimum, the running minimum, the line-buffer word and the
     // forward sum come from there, advancing with ce_f as F0 does.  F = 1: Q is F0.
     localparam int VS = (F > 1) ? 2 : 1;   // Stages of the T, TL, TR units
+    localparam int VML = (F > 1) ? 1 : 0;  // their minima a cycle after L (MinLag)
     logic          q_v, q_fire, pq, eolq;
     logic [GW-1:0] gq;
     logic [7:0]    gq8;
@@ -257,7 +269,7 @@ module csgm_aggregate #(
     logic [XW-1:0]  fwd_wa;
     logic [LBW-1:0] fwd_wd;
     csgm_line_wreg #(.Width(LBW), .XW(XW), .Reg(F > 1)) u_fwd_wreg (
-      .clk_i, .rst_ni, .we_i(pq), .waddr_i(xq), .wdata_i(fwd_wr),
+      .clk_i, .rst_ni, .we_i(fwd_we_in), .waddr_i(fwd_wa_in), .wdata_i(fwd_wd_in),
       .we_o(fwd_we), .waddr_o(fwd_wa), .wdata_o(fwd_wd));
     csgm_ram_sdp #(.Depth(MaxWidth), .Width(LBW), .MemStyle(csgm_params_pkg::MemPathLines)) u_fwd_line (
       .clk_i,
@@ -296,8 +308,8 @@ module csgm_aggregate #(
 
     logic [PE-1:0] lr_q;   // L_LR of the previous pixel (and its minimum)
     logic [7:0]    gl_q;   // grey of the previous pixel
-    logic [PVL-1:0] l_lr, l_t, p_lr, p_t;
-    logic [PathCostW-1:0] m_lr, m_t, lo_lr, hi_lr, lo_t, hi_t;
+    logic [PVL-1:0] l_lr, l_t, p_t;
+    logic [PathCostW-1:0] m_lr, m_t, lo_t, hi_t;
     logic [PV-1:0] v_lr, v_t;                 // the pixel's whole vectors (at its last beat)
     logic [PathCostW-1:0] n_lr, n_t;          // and their minima
 
@@ -329,37 +341,77 @@ module csgm_aggregate #(
     assign steps[PLR*8 +: 8] = absdiff(st_g, st_lr);
     assign steps[PT*8 +: 8]  = absdiff(st_g, st_t);
 
-    csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_lr (
-      .vec_i(lr_q[PV-1:0]), .g_i(g0_q), .grp_o(p_lr), .lo_o(lo_lr), .hi_o(hi_lr));
     csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_t (
       .vec_i(t_r1_q[PV-1:0]), .g_i(g0_q), .grp_o(p_t), .lo_o(lo_t), .hi_o(hi_t));
     // the LR minimum: folded (F > 1), decoupled from the vector step (csgm_path_min), so the loop
     // through the register closes without the minimum tree; F = 1: from the path unit
     logic [PathCostW-1:0] m_prev_lr;
-    if (F > 1) begin : g_lr_min
-      logic [PVL-1:0]       la_sel, la_prev;
-      logic [PathCostW-1:0] la_lo, la_hi;
-      csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_la (
-        .vec_i(lr_q[PV-1:0]), .g_i(gi_q), .grp_o(la_sel), .lo_o(la_lo), .hi_o(la_hi));
-      // beat 0 enters while L_LR(x - 1) is being completed: its group 0 is in the accumulator
-      assign la_prev = (gi_q == '0) ? v_lr[0 +: PVL] : la_sel;
+    if (EC) begin : g_lr_early
+      // the candidates of the beat after the entering one (group ng): groups 0 .. 2 of L(x - 1)
+      // from the accumulator (the register lr_q takes L(x - 1) only as its last beat leaves), the
+      // others from lr_q
+      logic [GW-1:0]        ng;
+      logic [PV-1:0]        nvec;
+      logic [PVL-1:0]       n_grp;
+      logic [PathCostW-1:0] n_lo, n_hi;
+      logic [L*CW2-1:0]     n_cand, cand_q, cand0_q;
+      assign ng   = (32'(gi_q) == F - 1) ? '0 : gi_q + GW'(1);
+      assign nvec = (ng <= GW'(1)) ? {lr_q[PV-1 -: PVL], v_lr[(F-1)*PVL-1:0]} : lr_q[PV-1:0];
+      csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_n (
+        .vec_i(nvec), .g_i(ng), .grp_o(n_grp), .lo_o(n_lo), .hi_o(n_hi));
+      csgm_path_cand #(.PathCostW(PathCostW), .DispCountW(DispCountW), .Lanes(L), .GW(GW), .W(CW2)) u_cand (
+        .prev_i(n_grp), .lo_i(n_lo), .hi_i(n_hi), .g_i(ng), .hi_ok_i(1'b1), .p1_i, .num_disp_i,
+        .cand_o(n_cand));
+      always_ff @(posedge clk_i) begin
+        if (in_fire) begin
+          cand_q  <= n_cand;    // the entering beat's successor's
+          cand0_q <= cand_q;    // the entering beat's, for the path stage
+        end
+      end
       csgm_path_min #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW),
-                      .Lanes(L), .GW(GW)) u_min_lr (
-        .clk_i, .la_en_i(in_fire), .la_g_i(gi_q), .la_cost_i(in_cost_i), .la_prev_i(la_prev),
-        .la_lo_i(la_lo), .la_hi_i(la_hi), .st_en_i(f0), .st_g_i(g0_q),
-        .st_c_top_i(c0_q[(L-1)*CostW +: CostW]), .st_hi_i(hi_lr), .st_valid_i(!sol0_q), .p1_i,
+                      .Lanes(L), .GW(GW), .CandIn(1'b1)) u_min_lr (
+        .clk_i, .la_en_i(in_fire), .la_g_i(gi_q), .la_cost_i(in_cost_i), .la_prev_i('0),
+        .la_lo_i('0), .la_hi_i('0), .la_cand_i(cand_q), .st_en_i(f0), .st_g_i(g0_q),
+        .st_c_top_i('0), .st_hi_i('0), .st_valid_i(!sol0_q), .p1_i,
         .p2e_i(fp2e[PLR*PathCostW +: PathCostW]), .num_disp_i, .m_o(m_prev_lr));
-      logic [PathCostW-1:0] unused_lr_min;   // the path unit's own minimum is not needed
+      csgm_path_step #(.CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Lanes(L), .W(CW2)) u_lr (
+        .cost_i(c0_q), .cand_i(cand0_q), .prev_min_i(m_prev_lr),
+        .p2e_i(fp2e[PLR*PathCostW +: PathCostW]), .valid_i(!sol0_q), .lane_base_i(base0),
+        .num_disp_i, .l_o(l_lr));
+      assign m_lr = '0;   // the accumulator's minimum is not needed (csgm_path_min's m is)
+      logic [PathCostW-1:0] unused_lr_min;
       assign unused_lr_min = lr_q[PV +: PathCostW] ^ n_lr;
-    end else begin : g_lr_min_unit
-      assign m_prev_lr = lr_q[PV +: PathCostW];
+    end else begin : g_lr_sel
+      logic [PVL-1:0]       p_lr;
+      logic [PathCostW-1:0] lo_lr, hi_lr;
+      csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_lr (
+        .vec_i(lr_q[PV-1:0]), .g_i(g0_q), .grp_o(p_lr), .lo_o(lo_lr), .hi_o(hi_lr));
+      if (F > 1) begin : g_lr_min
+        logic [PVL-1:0]       la_sel, la_prev;
+        logic [PathCostW-1:0] la_lo, la_hi;
+        csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_la (
+          .vec_i(lr_q[PV-1:0]), .g_i(gi_q), .grp_o(la_sel), .lo_o(la_lo), .hi_o(la_hi));
+        // beat 0 enters while L_LR(x - 1) is being completed: its group 0 is in the accumulator
+        assign la_prev = (gi_q == '0) ? v_lr[0 +: PVL] : la_sel;
+        csgm_path_min #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW),
+                        .Lanes(L), .GW(GW)) u_min_lr (
+          .clk_i, .la_en_i(in_fire), .la_g_i(gi_q), .la_cost_i(in_cost_i), .la_prev_i(la_prev),
+          .la_lo_i(la_lo), .la_hi_i(la_hi), .la_cand_i('0), .st_en_i(f0), .st_g_i(g0_q),
+          .st_c_top_i(c0_q[(L-1)*CostW +: CostW]), .st_hi_i(hi_lr), .st_valid_i(!sol0_q), .p1_i,
+          .p2e_i(fp2e[PLR*PathCostW +: PathCostW]), .num_disp_i, .m_o(m_prev_lr));
+        logic [PathCostW-1:0] unused_lr_min;   // the path unit's own minimum is not needed
+        assign unused_lr_min = lr_q[PV +: PathCostW] ^ n_lr;
+      end else begin : g_lr_min_unit
+        assign m_prev_lr = lr_q[PV +: PathCostW];
+      end
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_lr (
+        .clk_i, .ce_i(f0),
+        .cost_i(c0_q), .prev_i(p_lr), .prev_min_i(m_prev_lr),
+        .lane_base_i(base0), .nb_lo_i(lo_lr), .nb_hi_i(hi_lr), .valid_i(!sol0_q),
+        .p1_i, .p2e_i(fp2e[PLR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_lr), .min_o(m_lr));
     end
-    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_lr (
-      .clk_i, .ce_i(f0),
-      .cost_i(c0_q), .prev_i(p_lr), .prev_min_i(m_prev_lr),
-      .lane_base_i(base0), .nb_lo_i(lo_lr), .nb_hi_i(hi_lr), .valid_i(!sol0_q),
-      .p1_i, .p2e_i(fp2e[PLR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_lr), .min_o(m_lr));
-    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(VS), .Lanes(L)) u_t (
+    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(VS), .Lanes(L),
+                    .MinLag(VML)) u_t (
       .clk_i, .ce_i(ce_f),
       .cost_i(c0_q), .prev_i(p_t), .prev_min_i(t_r1_q[PV +: PathCostW]),
       .lane_base_i(base0), .nb_lo_i(lo_t), .nb_hi_i(hi_t), .valid_i(!row00_q),
@@ -367,7 +419,7 @@ module csgm_aggregate #(
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_lr (
       .clk_i, .en_i(f0), .g_i(g0_q), .l_i(l_lr), .min_i(m_lr), .full_o(v_lr), .min_o(n_lr));
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_t (
-      .clk_i, .en_i(q_fire), .g_i(gq), .l_i(l_t), .min_i(m_t), .full_o(v_t), .min_o(n_t));
+      .clk_i, .en_i(q_fire), .g_i(gq), .l_i(l_t), .min_i(VML > 0 ? '0 : m_t), .full_o(v_t), .min_o(n_t));
 
     logic [L*FwdCostW-1:0] fsum;   // the beat's lanes of F (in Q)
     logic [PVL-1:0]        l_lr_s; // L_LR of the beat in Q
@@ -395,21 +447,24 @@ module csgm_aggregate #(
         .vec_i(tl_r2_q[PV-1:0]), .g_i(g0_q), .grp_o(p_tl), .lo_o(lo_tl), .hi_o(hi_tl));
       csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_tr (
         .vec_i(tr_rd[PV-1:0]), .g_i(g0_q), .grp_o(p_tr), .lo_o(lo_tr), .hi_o(hi_tr));
-      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(VS), .Lanes(L)) u_tl (
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(VS), .Lanes(L),
+                      .MinLag(VML)) u_tl (
         .clk_i, .ce_i(ce_f),
         .cost_i(c0_q), .prev_i(p_tl), .prev_min_i(tl_r2_q[PV +: PathCostW]),
         .lane_base_i(base0), .nb_lo_i(lo_tl), .nb_hi_i(hi_tl), .valid_i(!row00_q && !sol0_q),
         .p1_i, .p2e_i(fp2e[PTL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_tl), .min_o(m_tl));
-      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(VS), .Lanes(L)) u_tr (
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(VS), .Lanes(L),
+                      .MinLag(VML)) u_tr (
         .clk_i, .ce_i(ce_f),
         .cost_i(c0_q), .prev_i(p_tr), .prev_min_i(tr_rd[PV +: PathCostW]),
         .lane_base_i(base0), .nb_lo_i(lo_tr), .nb_hi_i(hi_tr), .valid_i(!row00_q && !eol0_q),
         .p1_i, .p2e_i(fp2e[PTR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_tr), .min_o(m_tr));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_tl (
-        .clk_i, .en_i(q_fire), .g_i(gq), .l_i(l_tl), .min_i(m_tl), .full_o(v_tl), .min_o(n_tl));
+        .clk_i, .en_i(q_fire), .g_i(gq), .l_i(l_tl), .min_i(VML > 0 ? '0 : m_tl), .full_o(v_tl), .min_o(n_tl));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_tr (
-        .clk_i, .en_i(q_fire), .g_i(gq), .l_i(l_tr), .min_i(m_tr), .full_o(v_tr), .min_o(n_tr));
+        .clk_i, .en_i(q_fire), .g_i(gq), .l_i(l_tr), .min_i(VML > 0 ? '0 : m_tr), .full_o(v_tr), .min_o(n_tr));
       assign fwd_wr = {gq8, n_tr, v_tr, n_t, v_t, n_tl, v_tl};
+      assign mv_f   = {m_tr, m_t, m_tl};
       always_ff @(posedge clk_i) begin
         if (pf0) begin
           g_r2_q  <= g_r1_q;
@@ -430,12 +485,52 @@ module csgm_aggregate #(
       assign unused_eol0 = eol0_q ^ (^st_tl) ^ (^st_tr);
       assign st_tl = '0;
       assign fwd_wr = {gq8, n_t, v_t};
+      assign mv_f   = m_t;
       always_comb begin
         for (int d = 0; d < L; d++) begin
           fsum[d*FwdCostW +: FwdCostW] = FwdCostW'(l_lr_s[d*PathCostW +: PathCostW]) +
                                          FwdCostW'(l_t[d*PathCostW +: PathCostW]);
         end
       end
+    end
+    // the line-buffer word: F = 1 as Q's last beat leaves; F >= 2 a cycle later (Q2, one ce_f cycle
+    // after Q, where the units' minima arrive: their trees' second half), with the running minima
+    // of the word formed there and its other fields held from Q's last beat (the next pixel's last
+    // beat is F >= 2 cycles later)
+    if (F > 1) begin : g_fwd_min_lag
+      logic                    q2_v, q2_fire;
+      logic [GW-1:0]           gq2;
+      logic [LBW-1:0]          wh_q;
+      logic [XW-1:0]           xh_q;
+      logic [NV*PathCostW-1:0] nv2;
+      always_ff @(posedge clk_i) begin
+        if (!rst_ni) q2_v <= 1'b0;
+        else if (ce_f) q2_v <= q_v;
+      end
+      always_ff @(posedge clk_i) begin
+        if (ce_f) gq2 <= gq;
+        if (pq) begin
+          wh_q <= fwd_wr;   // (its minima fields are zero here: the accumulators' are not used)
+          xh_q <= xq;
+        end
+      end
+      assign q2_fire = q2_v && ce_f;
+      csgm_run_min #(.Width(PathCostW), .N(NV), .Groups(F)) u_run_f (
+        .clk_i, .en_i(q2_fire), .first_i(gq2 == '0), .min_i(mv_f), .min_o(nv2));
+      always_comb begin
+        fwd_wd_in = wh_q;
+        for (int k = 0; k < NV; k++) fwd_wd_in[k*PE + PV +: PathCostW] = nv2[k*PathCostW +: PathCostW];
+      end
+      assign fwd_we_in = q2_fire && 32'(gq2) == F - 1;
+      assign fwd_wa_in = xh_q;
+      assign fwd_q2_busy = q2_v;
+    end else begin : g_fwd_min_now
+      assign fwd_we_in = pq;
+      assign fwd_wa_in = xq;
+      assign fwd_wd_in = fwd_wr;
+      assign fwd_q2_busy = 1'b0;
+      logic unused_mv_f;
+      assign unused_mv_f = ^mv_f;
     end
     // the pixel's F, and (lossy sums) its minimum over the active lanes as a running minimum of
     // each beat's L-lane minimum
@@ -496,7 +591,7 @@ module csgm_aggregate #(
       assign rs_cl     = clz;
       assign rs_cr     = crz;
       assign rs_eol    = eolz;
-      assign fwd_empty = !v0_q && !q_v && !z_v;
+      assign fwd_empty = !v0_q && !q_v && !z_v && !fwd_q2_busy;
     end else begin : g_no_z
       logic [FwdCostW-1:0] unused_fmin;
       assign unused_fmin = fmin_run;
@@ -507,7 +602,7 @@ module csgm_aggregate #(
       assign rs_cl     = clq;
       assign rs_cr     = crq;
       assign rs_eol    = eolq;
-      assign fwd_empty = !v0_q && !q_v;
+      assign fwd_empty = !v0_q && !q_v && !fwd_q2_busy;
     end
   end else begin : g_wave
     // the K-row wavefront: path units LR (P), TL (Q), T (V), TR (R) of csgm_interleave_paths
@@ -800,6 +895,7 @@ module csgm_aggregate #(
     // B1 (F >= 2): the beat in the B, BR, BL units' register (their Stages = 2, advancing with
     // ce_b): their minima, running minima and line-buffer word come from there.  F = 1: the path stage.
     localparam int BVS = (F > 1) ? 2 : 1;
+    localparam int BML = (F > 1) ? 1 : 0;   // their minima a cycle after L (MinLag)
     logic [XW-1:0] x1_q;   // the beat's position in B1 (registered with the other B1 fields below)
     logic          bq_fire, pbq;
     logic [GW-1:0] gbq;
@@ -833,13 +929,18 @@ module csgm_aggregate #(
     logic           bwd_re;
     logic [XW-1:0]  bwd_ra;
     logic [LBW-1:0] bwd_rd, bwd_wr, bsh_rd, bl_src;   // the word shifted in at pb0; BL's word
+    // the line-buffer write (F >= 2: a cycle after B1's last beat, when the minima are complete)
+    logic                    bwd_we_in, bwd_b2_busy;
+    logic [XW-1:0]           bwd_wa_in;
+    logic [LBW-1:0]          bwd_wd_in;
+    logic [NV*PathCostW-1:0] mv_b;   // the vertical / diagonal units' lane minima (BL, B, BR)
     logic [DispCountW-1:0] base_b;
     assign base_b    = DispCountW'(32'(gb0) * L);
     logic           bwd_we;
     logic [XW-1:0]  bwd_wa;
     logic [LBW-1:0] bwd_wd;
     csgm_line_wreg #(.Width(LBW), .XW(XW), .Reg(F > 1)) u_bwd_wreg (
-      .clk_i, .rst_ni, .we_i(pbq), .waddr_i(xbq), .wdata_i(bwd_wr),
+      .clk_i, .rst_ni, .we_i(bwd_we_in), .waddr_i(bwd_wa_in), .wdata_i(bwd_wd_in),
       .we_o(bwd_we), .waddr_o(bwd_wa), .wdata_o(bwd_wd));
     csgm_ram_sdp #(.Depth(MaxWidth), .Width(LBW), .MemStyle(csgm_params_pkg::MemPathLines)) u_bwd_line (
       .clk_i,
@@ -879,8 +980,8 @@ module csgm_aggregate #(
     assign eol_b = b0_flags[csgm_pkg::FlagEol];   // x = 0
     assign below = !b0_row0;                      // the row below belongs to this pass
 
-    logic [PVL-1:0] l_rl, l_b, p_rl, p_b;
-    logic [PathCostW-1:0] m_rl, m_b, lo_rl, hi_rl, lo_b, hi_b, n_rl, n_b;
+    logic [PVL-1:0] l_rl, l_b, p_b;
+    logic [PathCostW-1:0] m_rl, m_b, lo_b, hi_b, n_rl, n_b;
     logic [PV-1:0] v_rl, v_b;
     // the adaptive P2 of the backward paths: F = 1 from the beat in the path stage; F >= 2 from the
     // pixel whose first beat enters the C registers (ci_first; its predecessors' greys: the previous
@@ -910,36 +1011,74 @@ module csgm_aggregate #(
     assign steps[PRL*8 +: 8] = absdiff(sb_g, sb_rl);
     assign steps[PB*8 +: 8]  = absdiff(sb_g, sb_b);
 
-    csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_rl (
-      .vec_i(rl_q[PV-1:0]), .g_i(gb0), .grp_o(p_rl), .lo_o(lo_rl), .hi_o(hi_rl));
     csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_b (
       .vec_i(b_r1_q[PV-1:0]), .g_i(gb0), .grp_o(p_b), .lo_o(lo_b), .hi_o(hi_b));
     // the RL minimum: folded (F > 1), decoupled from the vector step as LR's (csgm_path_min); the
     // beat's part of U is formed as it enters the C registers, from the C it is given there
     logic [PathCostW-1:0] m_prev_rl;
-    if (F > 1) begin : g_rl_min
-      logic [PVL-1:0]       la_sel, la_prev;
-      logic [PathCostW-1:0] la_lo, la_hi;
-      csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_la (
-        .vec_i(rl_q[PV-1:0]), .g_i(ci_g), .grp_o(la_sel), .lo_o(la_lo), .hi_o(la_hi));
-      assign la_prev = (ci_g == '0) ? v_rl[0 +: PVL] : la_sel;
+    if (EC) begin : g_rl_early
+      // the candidates of the beat after the entering one, as the forward section's
+      logic [GW-1:0]        ng;
+      logic [PV-1:0]        nvec;
+      logic [PVL-1:0]       n_grp;
+      logic [PathCostW-1:0] n_lo, n_hi;
+      logic [L*CW2-1:0]     n_cand, cand_q, cand0_q;
+      assign ng   = (32'(ci_g) == F - 1) ? '0 : ci_g + GW'(1);
+      assign nvec = (ng <= GW'(1)) ? {rl_q[PV-1 -: PVL], v_rl[(F-1)*PVL-1:0]} : rl_q[PV-1:0];
+      csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_n (
+        .vec_i(nvec), .g_i(ng), .grp_o(n_grp), .lo_o(n_lo), .hi_o(n_hi));
+      csgm_path_cand #(.PathCostW(PathCostW), .DispCountW(DispCountW), .Lanes(L), .GW(GW), .W(CW2)) u_cand (
+        .prev_i(n_grp), .lo_i(n_lo), .hi_i(n_hi), .g_i(ng), .hi_ok_i(1'b1), .p1_i, .num_disp_i,
+        .cand_o(n_cand));
+      always_ff @(posedge clk_i) begin
+        if (ci_take) begin
+          cand_q  <= n_cand;
+          cand0_q <= cand_q;
+        end
+      end
       csgm_path_min #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW),
-                      .Lanes(L), .GW(GW)) u_min_rl (
-        .clk_i, .la_en_i(ci_take), .la_g_i(ci_g), .la_cost_i(ci_cost), .la_prev_i(la_prev),
-        .la_lo_i(la_lo), .la_hi_i(la_hi), .st_en_i(b0), .st_g_i(gb0),
-        .st_c_top_i(cb[(L-1)*CostW +: CostW]), .st_hi_i(hi_rl), .st_valid_i(!sol_b), .p1_i,
+                      .Lanes(L), .GW(GW), .CandIn(1'b1)) u_min_rl (
+        .clk_i, .la_en_i(ci_take), .la_g_i(ci_g), .la_cost_i(ci_cost), .la_prev_i('0),
+        .la_lo_i('0), .la_hi_i('0), .la_cand_i(cand_q), .st_en_i(b0), .st_g_i(gb0),
+        .st_c_top_i('0), .st_hi_i('0), .st_valid_i(!sol_b), .p1_i,
         .p2e_i(bp2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .m_o(m_prev_rl));
+      csgm_path_step #(.CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Lanes(L), .W(CW2)) u_rl (
+        .cost_i(cb), .cand_i(cand0_q), .prev_min_i(m_prev_rl),
+        .p2e_i(bp2e[PRL*PathCostW +: PathCostW]), .valid_i(!sol_b), .lane_base_i(base_b),
+        .num_disp_i, .l_o(l_rl));
+      assign m_rl = '0;
       logic [PathCostW-1:0] unused_rl_min;
       assign unused_rl_min = rl_q[PV +: PathCostW] ^ n_rl;
-    end else begin : g_rl_min_unit
-      assign m_prev_rl = rl_q[PV +: PathCostW];
+    end else begin : g_rl_sel
+      logic [PVL-1:0]       p_rl;
+      logic [PathCostW-1:0] lo_rl, hi_rl;
+      csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_rl (
+        .vec_i(rl_q[PV-1:0]), .g_i(gb0), .grp_o(p_rl), .lo_o(lo_rl), .hi_o(hi_rl));
+      if (F > 1) begin : g_rl_min
+        logic [PVL-1:0]       la_sel, la_prev;
+        logic [PathCostW-1:0] la_lo, la_hi;
+        csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_la (
+          .vec_i(rl_q[PV-1:0]), .g_i(ci_g), .grp_o(la_sel), .lo_o(la_lo), .hi_o(la_hi));
+        assign la_prev = (ci_g == '0) ? v_rl[0 +: PVL] : la_sel;
+        csgm_path_min #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW),
+                        .Lanes(L), .GW(GW)) u_min_rl (
+          .clk_i, .la_en_i(ci_take), .la_g_i(ci_g), .la_cost_i(ci_cost), .la_prev_i(la_prev),
+          .la_lo_i(la_lo), .la_hi_i(la_hi), .la_cand_i('0), .st_en_i(b0), .st_g_i(gb0),
+          .st_c_top_i(cb[(L-1)*CostW +: CostW]), .st_hi_i(hi_rl), .st_valid_i(!sol_b), .p1_i,
+          .p2e_i(bp2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .m_o(m_prev_rl));
+        logic [PathCostW-1:0] unused_rl_min;
+        assign unused_rl_min = rl_q[PV +: PathCostW] ^ n_rl;
+      end else begin : g_rl_min_unit
+        assign m_prev_rl = rl_q[PV +: PathCostW];
+      end
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_rl (
+        .clk_i, .ce_i(b0),
+        .cost_i(cb), .prev_i(p_rl), .prev_min_i(m_prev_rl),
+        .lane_base_i(base_b), .nb_lo_i(lo_rl), .nb_hi_i(hi_rl), .valid_i(!sol_b),
+        .p1_i, .p2e_i(bp2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_rl), .min_o(m_rl));
     end
-    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_rl (
-      .clk_i, .ce_i(b0),
-      .cost_i(cb), .prev_i(p_rl), .prev_min_i(m_prev_rl),
-      .lane_base_i(base_b), .nb_lo_i(lo_rl), .nb_hi_i(hi_rl), .valid_i(!sol_b),
-      .p1_i, .p2e_i(bp2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_rl), .min_o(m_rl));
-    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(BVS), .Lanes(L)) u_b (
+    csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(BVS), .Lanes(L),
+                    .MinLag(BML)) u_b (
       .clk_i, .ce_i(ce_b),
       .cost_i(cb), .prev_i(p_b), .prev_min_i(b_r1_q[PV +: PathCostW]),
       .lane_base_i(base_b), .nb_lo_i(lo_b), .nb_hi_i(hi_b), .valid_i(below),
@@ -947,7 +1086,7 @@ module csgm_aggregate #(
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_rl (
       .clk_i, .en_i(b0), .g_i(gb0), .l_i(l_rl), .min_i(m_rl), .full_o(v_rl), .min_o(n_rl));
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_b (
-      .clk_i, .en_i(bq_fire), .g_i(gbq), .l_i(l_b), .min_i(m_b), .full_o(v_b), .min_o(n_b));
+      .clk_i, .en_i(bq_fire), .g_i(gbq), .l_i(l_b), .min_i(BML > 0 ? '0 : m_b), .full_o(v_b), .min_o(n_b));
 
     // B1: the backward paths and F (the beat's lanes)
     logic [PVL-1:0]              l_rl1_q, l_b1;
@@ -997,21 +1136,24 @@ module csgm_aggregate #(
         .vec_i(br_r2_q[PV-1:0]), .g_i(gb0), .grp_o(p_br), .lo_o(lo_br), .hi_o(hi_br));
       csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_bl (
         .vec_i(bl_rd[PV-1:0]), .g_i(gb0), .grp_o(p_bl), .lo_o(lo_bl), .hi_o(hi_bl));
-      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(BVS), .Lanes(L)) u_br (
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(BVS), .Lanes(L),
+                    .MinLag(BML)) u_br (
         .clk_i, .ce_i(ce_b),
         .cost_i(cb), .prev_i(p_br), .prev_min_i(br_r2_q[PV +: PathCostW]),
         .lane_base_i(base_b), .nb_lo_i(lo_br), .nb_hi_i(hi_br), .valid_i(below && !sol_b),
         .p1_i, .p2e_i(bp2e[PBR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_br), .min_o(m_br));
-      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(BVS), .Lanes(L)) u_bl (
+      csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(BVS), .Lanes(L),
+                    .MinLag(BML)) u_bl (
         .clk_i, .ce_i(ce_b),
         .cost_i(cb), .prev_i(p_bl), .prev_min_i(bl_rd[PV +: PathCostW]),
         .lane_base_i(base_b), .nb_lo_i(lo_bl), .nb_hi_i(hi_bl), .valid_i(below && !eol_b),
         .p1_i, .p2e_i(bp2e[PBL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_bl), .min_o(m_bl));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_br (
-        .clk_i, .en_i(bq_fire), .g_i(gbq), .l_i(l_br), .min_i(m_br), .full_o(v_br), .min_o(n_br));
+        .clk_i, .en_i(bq_fire), .g_i(gbq), .l_i(l_br), .min_i(BML > 0 ? '0 : m_br), .full_o(v_br), .min_o(n_br));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_bl (
-        .clk_i, .en_i(bq_fire), .g_i(gbq), .l_i(l_bl), .min_i(m_bl), .full_o(v_bl), .min_o(n_bl));
+        .clk_i, .en_i(bq_fire), .g_i(gbq), .l_i(l_bl), .min_i(BML > 0 ? '0 : m_bl), .full_o(v_bl), .min_o(n_bl));
       assign bwd_wr = {gbq8, n_br, v_br, n_b, v_b, n_bl, v_bl};
+      assign mv_b   = {m_br, m_b, m_bl};
       always_ff @(posedge clk_i) begin
         if (pb0) begin
           gb_r2_q <= gb_r1_q;
@@ -1047,6 +1189,7 @@ module csgm_aggregate #(
       assign unused_eol_b = eol_b;
       assign sb_br = '0;
       assign bwd_wr = {gbq8, n_b, v_b};
+      assign mv_b   = m_b;
       always_comb begin
         for (int d = 0; d < L; d++) begin
           ssum[d*AggCostW +: AggCostW] = AggCostW'(f1_q[d*FwdCostW +: FwdCostW]) +
@@ -1059,11 +1202,48 @@ module csgm_aggregate #(
       if (!rst_ni) vb1_q <= 1'b0;
       else if (ce_b) vb1_q <= b0;
     end
+    // the line-buffer word: F = 1 as B1's last beat leaves; F >= 2 a cycle later (B2), as the
+    // forward section's (Q2)
+    if (F > 1) begin : g_bwd_min_lag
+      logic                    b2_v, b2_fire;
+      logic [GW-1:0]           gb2;
+      logic [LBW-1:0]          wh_q;
+      logic [XW-1:0]           xh_q;
+      logic [NV*PathCostW-1:0] nv2;
+      always_ff @(posedge clk_i) begin
+        if (!rst_ni) b2_v <= 1'b0;
+        else if (ce_b) b2_v <= vb1_q;
+      end
+      always_ff @(posedge clk_i) begin
+        if (ce_b) gb2 <= gbq;
+        if (pbq) begin
+          wh_q <= bwd_wr;
+          xh_q <= xbq;
+        end
+      end
+      assign b2_fire = b2_v && ce_b;
+      csgm_run_min #(.Width(PathCostW), .N(NV), .Groups(F)) u_run_b (
+        .clk_i, .en_i(b2_fire), .first_i(gb2 == '0), .min_i(mv_b), .min_o(nv2));
+      always_comb begin
+        bwd_wd_in = wh_q;
+        for (int k = 0; k < NV; k++) bwd_wd_in[k*PE + PV +: PathCostW] = nv2[k*PathCostW +: PathCostW];
+      end
+      assign bwd_we_in   = b2_fire && 32'(gb2) == F - 1;
+      assign bwd_wa_in   = xh_q;
+      assign bwd_b2_busy = b2_v;
+    end else begin : g_bwd_min_now
+      assign bwd_we_in   = pbq;
+      assign bwd_wa_in   = xbq;
+      assign bwd_wd_in   = bwd_wr;
+      assign bwd_b2_busy = 1'b0;
+      logic unused_mv_b;
+      assign unused_mv_b = ^mv_b;
+    end
     assign s_valid   = vb1_q;
     assign s_x       = x1_q;
     assign s_y       = y1_q;
     assign s_flags   = flags1_q;
-    assign bwd_empty = !ci_valid && !vc_q && !vb1_q;
+    assign bwd_empty = !ci_valid && !vc_q && !vb1_q && !bwd_b2_busy;
   end else begin : g_bwd_wave
     // RL (P), BR (Q), B (V), BL (R); each stripe a pass (its first row: the bottom-up paths restart)
     localparam int BPW = MaxDisp * FwdCostW + XW + YW + csgm_pkg::FlagsW;   // F expanded (fb)

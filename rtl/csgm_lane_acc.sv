@@ -27,16 +27,13 @@ module csgm_lane_acc #(
     assign min_o  = min_i;
   end else begin : g_acc
     logic [(Groups-1)*GL-1:0] acc_q;
-    logic [MinW-1:0]          rmin_q;
     for (genvar k = 0; k < Groups - 1; k++) begin : g_keep
       always_ff @(posedge clk_i) begin
         if (en_i && 32'(g_i) == k) acc_q[k*GL +: GL] <= l_i;
       end
     end
-    always_ff @(posedge clk_i) begin
-      if (en_i) rmin_q <= min_o;
-    end
     assign full_o = {l_i, acc_q};
-    assign min_o  = (g_i == '0 || min_i < rmin_q) ? min_i : rmin_q;
+    csgm_run_min #(.Width(MinW), .N(1), .Groups(Groups)) u_run (
+      .clk_i, .en_i, .first_i(g_i == '0), .min_i, .min_o);
   end
 endmodule

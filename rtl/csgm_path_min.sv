@@ -9,13 +9,18 @@
 // keeps the running minima and registers m(p) with the pixel's last beat; the loop through m is a
 // subtract and two minima.  Needs Groups >= 2 (group 0 of L(q) is complete when the next pixel's
 // first beat enters).  m_o: m of the last pixel completed, the next pixel's predecessor minimum.
+// CandIn = 1 (F >= 4, csgm_aggregate forms the candidates a beat ahead): la_cand_i is the entering
+// beat's Ls(q, d) (csgm_path_cand, both edges included) and la_prev_i, la_lo_i, la_hi_i, st_c_top_i,
+// st_hi_i are unused: the entry is a sum and the first levels of U's tree, and there is no edge
+// candidate at the path stage.
 module csgm_path_min #(
   parameter int MaxDisp    = csgm_params_pkg::MaxDisp,
   parameter int CostW      = csgm_params_pkg::CostW,
   parameter int PathCostW  = csgm_params_pkg::PathCostW,
   parameter int DispCountW = csgm_params_pkg::DispCountW,
   parameter int Lanes      = csgm_params_pkg::Lanes,
-  parameter int GW         = ($clog2(MaxDisp / Lanes) > 0) ? $clog2(MaxDisp / Lanes) : 1
+  parameter int GW         = ($clog2(MaxDisp / Lanes) > 0) ? $clog2(MaxDisp / Lanes) : 1,
+  parameter bit CandIn     = 1'b0
 ) (
   input  logic                       clk_i,
   input  logic                       la_en_i,     // a beat enters the path stage
@@ -24,6 +29,7 @@ module csgm_path_min #(
   input  logic [Lanes*PathCostW-1:0] la_prev_i,   // group la_g_i of L(q)
   input  logic [PathCostW-1:0]       la_lo_i,     // L(q, g Lanes - 1), used for g >= 1
   input  logic [PathCostW-1:0]       la_hi_i,     // L(q, g Lanes + Lanes), used for g >= 1
+  input  logic [Lanes*(PathCostW+2)-1:0] la_cand_i, // CandIn: its Ls(q, d), both edges included
   input  logic                       st_en_i,     // the path stage's beat is done
   input  logic [GW-1:0]              st_g_i,      // its index
   input  logic [CostW-1:0]           st_c_top_i,  // its C(p, Lanes - 1) (used for g = 0)
@@ -50,23 +56,27 @@ module csgm_path_min #(
 `endif
 
   // ---- as the beat enters: its part of U (and of Cmin) ---------------------------------------
+  // the candidates Ls(q, d): given (CandIn), or formed here without group 0's upper edge (e0 below)
+  logic [Lanes*W-1:0] cand;
+  if (CandIn) begin : g_cand_in
+    assign cand = la_cand_i;
+    logic unused_prev;
+    assign unused_prev = ^{la_prev_i, la_lo_i, la_hi_i, st_c_top_i, st_hi_i};
+  end else begin : g_cand_here
+    csgm_path_cand #(.PathCostW(PathCostW), .DispCountW(DispCountW), .Lanes(Lanes), .GW(GW), .W(W)) u_cand (
+      .prev_i(la_prev_i), .lo_i(la_lo_i), .hi_i(la_hi_i), .g_i(la_g_i), .hi_ok_i(la_g_i != '0),
+      .p1_i, .num_disp_i, .cand_o(cand));
+    logic unused_cand_in;
+    assign unused_cand_in = ^la_cand_i;
+  end
   logic [W-1:0]     ut [1:2*Np-1];
   logic [CostW-1:0] ct [1:2*Np-1];
-  logic [W-1:0]     cand, nb;
   always_comb begin
-    cand = '0;
-    nb   = '0;
     for (int i = 0; i < Np; i++) begin
       ut[Np + i] = '1;
       ct[Np + i] = '1;
       if (i < Lanes && 32'(la_g_i) * Lanes + 32'(i) < 32'(num_disp_i)) begin
-        cand = W'(la_prev_i[(i % Lanes)*PathCostW +: PathCostW]);
-        nb   = (i >= 1) ? W'(la_prev_i[((i >= 1) ? i - 1 : 0)*PathCostW +: PathCostW]) : W'(la_lo_i);
-        if ((i >= 1 || la_g_i != '0) && nb + W'(p1_i) < cand) cand = nb + W'(p1_i);
-        nb   = (i + 1 < Lanes) ? W'(la_prev_i[((i + 1 < Lanes) ? i + 1 : 0)*PathCostW +: PathCostW]) : W'(la_hi_i);
-        if ((i + 1 < Lanes || la_g_i != '0) && 32'(la_g_i) * Lanes + 32'(i) + 1 < 32'(num_disp_i) &&
-            nb + W'(p1_i) < cand) cand = nb + W'(p1_i);
-        ut[Np + i] = W'(la_cost_i[(i % Lanes)*CostW +: CostW]) + cand;
+        ut[Np + i] = W'(la_cost_i[(i % Lanes)*CostW +: CostW]) + cand[(i % Lanes)*W +: W];
         ct[Np + i] = la_cost_i[(i % Lanes)*CostW +: CostW];
       end
     end
@@ -101,7 +111,7 @@ module csgm_path_min #(
   logic [CostW-1:0]     cm_d, cm_last, cmr_q;
   logic [PathCostW-1:0] m_q;
   always_comb begin
-    e0      = (32'(Lanes) < 32'(num_disp_i)) ? W'(st_c_top_i) + W'(st_hi_i) + W'(p1_i) : '1;
+    e0      = (!CandIn && 32'(Lanes) < 32'(num_disp_i)) ? W'(st_c_top_i) + W'(st_hi_i) + W'(p1_i) : '1;
     ub0     = (e0 < u_q) ? e0 : u_q;
     u_last  = (u_q < ur_q) ? u_q : ur_q;
     cm_last = (cm_q < cmr_q) ? cm_q : cmr_q;

@@ -17,13 +17,16 @@
 // earlier): 2 a register after L; 3 also after the candidates' first minimum level; more cut the
 // minimum tree into Stages - 2 parts.  The K-row wavefront (RowsInterleave = K >= Stages)
 // gives the recurrence the K cycles (docs/rtl.md).
+// MinLag = 1 (the folded vertical and diagonal units, whose minimum is needed a row later): min_o
+// MinLag more cycles after l_o (the minimum tree over one more stage; l_o not delayed).
 module csgm_sgm_path #(
   parameter int MaxDisp    = csgm_params_pkg::MaxDisp,
   parameter int CostW      = csgm_params_pkg::CostW,
   parameter int PathCostW  = csgm_params_pkg::PathCostW,
   parameter int DispCountW = csgm_params_pkg::DispCountW,
   parameter int Stages     = csgm_params_pkg::PathStages,
-  parameter int Lanes      = MaxDisp   // lanes computed (a lane group of a folded core)
+  parameter int Lanes      = MaxDisp,  // lanes computed (a lane group of a folded core)
+  parameter int MinLag     = 0         // cycles of min_o after l_o (needs Stages >= 2)
 ) (
   input  logic                         clk_i,       // Stages > 1 only
   input  logic                         ce_i,        // Stages > 1 only: the registers advance
@@ -43,12 +46,17 @@ module csgm_sgm_path #(
   localparam int W  = PathCostW + 2;  // sums of two path-width values
   localparam int LV = $clog2(Lanes) > 0 ? $clog2(Lanes) : 1;
   localparam int Np = 1 << LV;
-  localparam int TS = (Stages >= 3) ? Stages - 2 : 1;   // stages of the minimum tree
+  localparam int TLS = (Stages >= 3) ? Stages - 2 : 1;  // stages of the tree that l_o waits for
+  localparam int TSM = TLS + MinLag;                     // stages of the minimum tree
+  localparam int TS  = (TSM < LV) ? TSM : LV;            // of them with a compare level
 
 `ifndef SYNTHESIS
 `ifndef __ICARUS__
   if (Stages < 1 || Stages > LV + 2) begin : g_stages_check
     $error("csgm_sgm_path: Stages must be 1 .. log2(Lanes) + 2");
+  end
+  if (MinLag < 0 || (MinLag > 0 && Stages < 2)) begin : g_lag_check
+    $error("csgm_sgm_path: MinLag needs Stages >= 2");
   end
   if (Lanes < 1 || MaxDisp % Lanes != 0) begin : g_lanes_check
     $error("csgm_sgm_path: Lanes must divide MaxDisp");
@@ -165,11 +173,16 @@ module csgm_sgm_path #(
     end
   end
   logic [Lanes*PathCostW-1:0] ld;
-  csgm_delay #(.Width(Lanes * PathCostW), .Depth(TS - 1)) u_l_delay (
+  csgm_delay #(.Width(Lanes * PathCostW), .Depth(TLS - 1)) u_l_delay (
     .clk_i, .ce_i, .d_i(lc), .q_o(ld));
+  logic [PathCostW-1:0] troot, tmin;
+  always_comb troot = t[1];  // in a process: Icarus 11 does not update a continuous assign from t[1]
+  // a tree with fewer compare levels than stages: the rest as a delay of its root
+  csgm_delay #(.Width(PathCostW), .Depth(TSM - TS)) u_min_delay (
+    .clk_i, .ce_i, .d_i(troot), .q_o(tmin));
   always_comb begin
     l_o   = ld;
-    min_o = t[1];  // in the process: Icarus 11 does not update a continuous assign from t[1]
+    min_o = tmin;
   end
 
   if (Stages == 1) begin : g_comb

@@ -14,7 +14,10 @@ csgm_cost.sv
 csgm_cost_fold.sv
 csgm_sgm_path.sv
 csgm_lane_sel.sv
+csgm_run_min.sv
 csgm_lane_acc.sv
+csgm_path_cand.sv
+csgm_path_step.sv
 csgm_line_wreg.sv
 csgm_path_min.sv
 csgm_p2_table.sv
