@@ -198,6 +198,8 @@ module csgm_aggregate #(
     logic [LBW-1:0]           fwd_wd_in;
     logic [NV*PathCostW-1:0]  mv_f;   // the vertical / diagonal units' lane minima (TL, T, TR)
     logic                     fwd_q2_busy;
+    logic                     q2_fire, pq2;   // Q2 (F >= 2): Q's beat a ce_f cycle later
+    logic [GW-1:0]            gq2;
     logic [DispCountW-1:0]    base0;   // d of the beat's lane 0
     always_ff @(posedge clk_i) begin
       if (!rst_ni) v0_q <= 1'b0;
@@ -498,8 +500,7 @@ module csgm_aggregate #(
     // of the word formed there and its other fields held from Q's last beat (the next pixel's last
     // beat is F >= 2 cycles later)
     if (F > 1) begin : g_fwd_min_lag
-      logic                    q2_v, q2_fire;
-      logic [GW-1:0]           gq2;
+      logic                    q2_v;
       logic [LBW-1:0]          wh_q;
       logic [XW-1:0]           xh_q;
       logic [NV*PathCostW-1:0] nv2;
@@ -521,38 +522,61 @@ module csgm_aggregate #(
         fwd_wd_in = wh_q;
         for (int k = 0; k < NV; k++) fwd_wd_in[k*PE + PV +: PathCostW] = nv2[k*PathCostW +: PathCostW];
       end
-      assign fwd_we_in = q2_fire && 32'(gq2) == F - 1;
+      assign pq2       = q2_fire && 32'(gq2) == F - 1;
+      assign fwd_we_in = pq2;
       assign fwd_wa_in = xh_q;
       assign fwd_q2_busy = q2_v;
     end else begin : g_fwd_min_now
+      assign q2_fire   = 1'b0;
+      assign pq2       = 1'b0;
+      assign gq2       = '0;
       assign fwd_we_in = pq;
       assign fwd_wa_in = xq;
       assign fwd_wd_in = fwd_wr;
       assign fwd_q2_busy = 1'b0;
       logic unused_mv_f;
-      assign unused_mv_f = ^mv_f;
+      assign unused_mv_f = (^mv_f) ^ q2_fire ^ pq2 ^ (^gq2);
     end
     // the pixel's F, and (lossy sums) its minimum over the active lanes as a running minimum of
     // each beat's L-lane minimum
-    logic [FwdCostW-1:0] fbmin, fmin_run;
+    logic [FwdCostW-1:0] fmin_run;
     logic [MaxDisp*FwdCostW-1:0] f_full;
     if (FQ && F > 1) begin : g_fbmin
-      localparam int NpL = 1 << ((L > 1) ? $clog2(L) : 1);
+      // the beat's L-lane tree over two stages, as the units' minima: LVf / 2 levels in Q, the rest
+      // and the running minimum in Q2
+      localparam int LVf = (L > 1) ? $clog2(L) : 1;
+      localparam int NpL = 1 << LVf;
+      localparam int NRf = NpL >> (LVf / 2);   // nodes registered after Q's levels
       logic [FwdCostW-1:0] ft [1:2*NpL-1];
+      logic [FwdCostW-1:0] fp_q [NRf];
+      logic [FwdCostW-1:0] fs [1:2*NRf-1];
+      logic [FwdCostW-1:0] fbmin;
       always_comb begin
         for (int i = 0; i < NpL; i++) begin
           ft[NpL + i] = (i < L && 32'(gq) * L + 32'(i) < 32'(num_disp_i)) ? fsum[(i % L)*FwdCostW +: FwdCostW] : '1;
         end
         for (int i = NpL - 1; i >= 1; i--) begin
-          ft[i] = (ft[2*i] < ft[2*i+1]) ? ft[2*i] : ft[2*i+1];
+          ft[i] = (i >= NRf && ft[2*i] < ft[2*i+1]) ? ft[2*i] : ft[2*i+1];
         end
-        fbmin = ft[1];
       end
+      always_ff @(posedge clk_i) begin
+        if (ce_f) begin
+          for (int k = 0; k < NRf; k++) fp_q[k] <= ft[NRf + k];
+        end
+      end
+      always_comb begin
+        for (int k = 0; k < NRf; k++) fs[NRf + k] = fp_q[k];
+        for (int i = NRf - 1; i >= 1; i--) fs[i] = (fs[2*i] < fs[2*i+1]) ? fs[2*i] : fs[2*i+1];
+        fbmin = fs[1];   // the Q2 beat's minimum
+      end
+      csgm_run_min #(.Width(FwdCostW), .N(1), .Groups(F)) u_run_fmin (
+        .clk_i, .en_i(q2_fire), .first_i(gq2 == '0), .min_i(fbmin), .min_o(fmin_run));
     end else begin : g_no_fbmin
-      assign fbmin = '0;
+      assign fmin_run = '0;
     end
+    logic [FwdCostW-1:0] unused_facc_min;   // (the running minimum is csgm_run_min's, in Q2)
     csgm_lane_acc #(.Width(FwdCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(FwdCostW)) u_acc_f (
-      .clk_i, .en_i(q_fire), .g_i(gq), .l_i(fsum), .min_i(fbmin), .full_o(f_full), .min_o(fmin_run));
+      .clk_i, .en_i(q_fire), .g_i(gq), .l_i(fsum), .min_i('0), .full_o(f_full), .min_o(unused_facc_min));
 
     always_ff @(posedge clk_i) begin
       if (pf0) begin
@@ -563,7 +587,8 @@ module csgm_aggregate #(
       end
     end
     if (FQ && F > 1) begin : g_z
-      // Z (lossy sums, folded): the pixel's F and its minimum registered after its last beat in Q;
+      // Z (lossy sums, folded): the pixel's F registered after its last beat in Q, its minimum after
+      // that beat in Q2 (Z is valid from there: the next pixel's F comes F >= 2 cycles after);
       // the subtract and clamp of the quantiser work from there
       logic z_v, eolz;
       logic [MaxDisp*FwdCostW-1:0] fz_q;
@@ -572,12 +597,12 @@ module csgm_aggregate #(
       logic [CB-1:0] clz, crz;
       always_ff @(posedge clk_i) begin
         if (!rst_ni) z_v <= 1'b0;
-        else if (ce_f) z_v <= pq;
+        else if (ce_f) z_v <= pq2;
       end
       always_ff @(posedge clk_i) begin
+        if (pq2) mz_q <= fmin_run;
         if (pq) begin
           fz_q <= f_full;
-          mz_q <= fmin_run;
           gz8  <= gq8;
           clz  <= clq;
           crz  <= crq;

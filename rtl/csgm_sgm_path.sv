@@ -92,7 +92,8 @@ module csgm_sgm_path #(
   logic [Lanes*W-1:0]       m1b, m2b, cmb;
   logic [Lanes*CostW-1:0]   cb;
   logic                     okb;
-  logic [DispCountW-1:0]    baseb, basec;
+  logic [DispCountW-1:0]    baseb;
+  logic [Lanes-1:0]         actb, actc;   // the active lanes (d < num_disp), for the tree
   if (Stages >= 3) begin : g_reg_a
     always_ff @(posedge clk_i) begin
       if (ce_i) begin
@@ -119,7 +120,8 @@ module csgm_sgm_path #(
   always_comb begin
     for (int i = 0; i < Lanes; i++) begin
       vb[i] = (m2b[i*W +: W] < m1b[i*W +: W]) ? m2b[i*W +: W] : m1b[i*W +: W];
-      if (32'(baseb) + 32'(i) >= 32'(num_disp_i)) begin
+      actb[i] = 32'(baseb) + 32'(i) < 32'(num_disp_i);
+      if (!actb[i]) begin
         lb[i*PathCostW +: PathCostW] = '0;
       end else if (!okb) begin
         lb[i*PathCostW +: PathCostW] = PathCostW'(cb[i*CostW +: CostW]);
@@ -135,12 +137,12 @@ module csgm_sgm_path #(
     always_ff @(posedge clk_i) begin
       if (ce_i) begin
         lc    <= lb;
-        basec <= baseb;
+        actc  <= actb;
       end
     end
   end else begin : g_wire_b
     assign lc    = lb;
-    assign basec = baseb;
+    assign actc  = actb;
   end
 
   // ---- C: minimum over the active lanes, a binary tree in heap order -------------------------
@@ -151,7 +153,7 @@ module csgm_sgm_path #(
   logic [PathCostW-1:0] ta, tb;
   always_comb begin
     for (int i = 0; i < Np; i++) begin
-      t[Np + i] = (i < Lanes && 32'(basec) + 32'(i) < 32'(num_disp_i)) ? lc[(i % Lanes)*PathCostW +: PathCostW] : '1;
+      t[Np + i] = (i < Lanes && actc[i % Lanes]) ? lc[(i % Lanes)*PathCostW +: PathCostW] : '1;
     end
     for (int j = 1; j <= LV; j++) begin
       for (int i = 0; i < (Np >> j); i++) begin
