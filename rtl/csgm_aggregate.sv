@@ -92,6 +92,9 @@ module csgm_aggregate #(
   // entry nor the vector step selects a group or forms a candidate (docs/rtl.md "Lane folding")
   localparam bit EC  = F >= 4;
   localparam int CW2 = PathCostW + 2;         // width of a candidate
+  // F >= 2: the vertical and diagonal units' candidates formed as a beat enters the path stage
+  // (csgm_entry_cand), so their first stage only adds, takes minima with the jump and adds
+  localparam bit VC  = F > 1;
 
 `ifndef SYNTHESIS
 `ifndef __ICARUS__
@@ -345,6 +348,24 @@ module csgm_aggregate #(
 
     csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_t (
       .vec_i(t_r1_q[PV-1:0]), .g_i(g0_q), .grp_o(p_t), .lo_o(lo_t), .hi_o(hi_t));
+    // the vertical / diagonal units' candidates (F >= 2) as a beat enters F0: pend_f, the previous
+    // pixel's last beat leaves F0 as this pixel's first enters (the words are then taken from the
+    // registers' inputs)
+    logic                 pend_f;
+    logic [L*CW2-1:0]     cand_t;
+    logic [PathCostW-1:0] pm_t;
+    assign pend_f = in_first && v0_q && 32'(g0_q) == F - 1;
+    if (VC) begin : g_t_cand
+      csgm_entry_cand #(.PathCostW(PathCostW), .DispCountW(DispCountW), .Lanes(L), .Groups(F), .GW(GW),
+                        .W(CW2), .PE(PE)) u_ec_t (
+        .clk_i, .en_i(in_fire), .g_i(gi_q), .pend_i(pend_f), .cur_i(t_r1_q), .nxt_i(t_rd), .p1_i,
+        .num_disp_i, .cand_o(cand_t), .pmin_o(pm_t));
+    end else begin : g_t_now
+      assign cand_t = '0;
+      assign pm_t   = t_r1_q[PV +: PathCostW];
+      logic unused_pend_f;
+      assign unused_pend_f = pend_f;
+    end
     // the LR minimum: folded (F > 1), decoupled from the vector step (csgm_path_min), so the loop
     // through the register closes without the minimum tree; F = 1: from the path unit
     logic [PathCostW-1:0] m_prev_lr;
@@ -408,14 +429,14 @@ module csgm_aggregate #(
       end
       csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_lr (
         .clk_i, .ce_i(f0),
-        .cost_i(c0_q), .prev_i(p_lr), .prev_min_i(m_prev_lr),
+        .cost_i(c0_q), .prev_i(p_lr), .cand_i('0), .prev_min_i(m_prev_lr),
         .lane_base_i(base0), .nb_lo_i(lo_lr), .nb_hi_i(hi_lr), .valid_i(!sol0_q),
         .p1_i, .p2e_i(fp2e[PLR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_lr), .min_o(m_lr));
     end
     csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(VS), .Lanes(L),
-                    .MinLag(VML)) u_t (
+                    .MinLag(VML), .CandIn(VC)) u_t (
       .clk_i, .ce_i(ce_f),
-      .cost_i(c0_q), .prev_i(p_t), .prev_min_i(t_r1_q[PV +: PathCostW]),
+      .cost_i(c0_q), .prev_i(p_t), .cand_i(cand_t), .prev_min_i(pm_t),
       .lane_base_i(base0), .nb_lo_i(lo_t), .nb_hi_i(hi_t), .valid_i(!row00_q),
       .p1_i, .p2e_i(fp2e[PT*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_t), .min_o(m_t));
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_lr (
@@ -449,16 +470,33 @@ module csgm_aggregate #(
         .vec_i(tl_r2_q[PV-1:0]), .g_i(g0_q), .grp_o(p_tl), .lo_o(lo_tl), .hi_o(hi_tl));
       csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_tr (
         .vec_i(tr_rd[PV-1:0]), .g_i(g0_q), .grp_o(p_tr), .lo_o(lo_tr), .hi_o(hi_tr));
+      logic [L*CW2-1:0]     cand_tl, cand_tr;
+      logic [PathCostW-1:0] pm_tl, pm_tr;
+      if (VC) begin : g_diag_cand
+        csgm_entry_cand #(.PathCostW(PathCostW), .DispCountW(DispCountW), .Lanes(L), .Groups(F), .GW(GW),
+                          .W(CW2), .PE(PE)) u_ec_tl (
+          .clk_i, .en_i(in_fire), .g_i(gi_q), .pend_i(pend_f), .cur_i(tl_r2_q), .nxt_i(tl_r1_q), .p1_i,
+          .num_disp_i, .cand_o(cand_tl), .pmin_o(pm_tl));
+        csgm_entry_cand #(.PathCostW(PathCostW), .DispCountW(DispCountW), .Lanes(L), .Groups(F), .GW(GW),
+                          .W(CW2), .PE(PE)) u_ec_tr (
+          .clk_i, .en_i(in_fire), .g_i(gi_q), .pend_i(pend_f), .cur_i(tr_rd), .nxt_i(fwd_rd[2*PE +: PE]), .p1_i,
+          .num_disp_i, .cand_o(cand_tr), .pmin_o(pm_tr));
+      end else begin : g_diag_now
+        assign cand_tl = '0;
+        assign cand_tr = '0;
+        assign pm_tl   = tl_r2_q[PV +: PathCostW];
+        assign pm_tr   = tr_rd[PV +: PathCostW];
+      end
       csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(VS), .Lanes(L),
-                      .MinLag(VML)) u_tl (
+                      .MinLag(VML), .CandIn(VC)) u_tl (
         .clk_i, .ce_i(ce_f),
-        .cost_i(c0_q), .prev_i(p_tl), .prev_min_i(tl_r2_q[PV +: PathCostW]),
+        .cost_i(c0_q), .prev_i(p_tl), .cand_i(cand_tl), .prev_min_i(pm_tl),
         .lane_base_i(base0), .nb_lo_i(lo_tl), .nb_hi_i(hi_tl), .valid_i(!row00_q && !sol0_q),
         .p1_i, .p2e_i(fp2e[PTL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_tl), .min_o(m_tl));
       csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(VS), .Lanes(L),
-                      .MinLag(VML)) u_tr (
+                      .MinLag(VML), .CandIn(VC)) u_tr (
         .clk_i, .ce_i(ce_f),
-        .cost_i(c0_q), .prev_i(p_tr), .prev_min_i(tr_rd[PV +: PathCostW]),
+        .cost_i(c0_q), .prev_i(p_tr), .cand_i(cand_tr), .prev_min_i(pm_tr),
         .lane_base_i(base0), .nb_lo_i(lo_tr), .nb_hi_i(hi_tr), .valid_i(!row00_q && !eol0_q),
         .p1_i, .p2e_i(fp2e[PTR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_tr), .min_o(m_tr));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_tl (
@@ -1038,6 +1076,23 @@ module csgm_aggregate #(
 
     csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_b (
       .vec_i(b_r1_q[PV-1:0]), .g_i(gb0), .grp_o(p_b), .lo_o(lo_b), .hi_o(hi_b));
+    // the vertical / diagonal units' candidates (F >= 2) as a beat enters the C registers, as the
+    // forward section's (pend_b: the previous pixel's last beat leaves the path stage meanwhile)
+    logic                 pend_b;
+    logic [L*CW2-1:0]     cand_b;
+    logic [PathCostW-1:0] pm_b;
+    assign pend_b = ci_g == '0 && vc_q && 32'(gb0) == F - 1;
+    if (VC) begin : g_b_cand
+      csgm_entry_cand #(.PathCostW(PathCostW), .DispCountW(DispCountW), .Lanes(L), .Groups(F), .GW(GW),
+                        .W(CW2), .PE(PE)) u_ec_b (
+        .clk_i, .en_i(ci_take), .g_i(ci_g), .pend_i(pend_b), .cur_i(b_r1_q), .nxt_i(b_rd), .p1_i,
+        .num_disp_i, .cand_o(cand_b), .pmin_o(pm_b));
+    end else begin : g_b_now
+      assign cand_b = '0;
+      assign pm_b   = b_r1_q[PV +: PathCostW];
+      logic unused_pend_b;
+      assign unused_pend_b = pend_b;
+    end
     // the RL minimum: folded (F > 1), decoupled from the vector step as LR's (csgm_path_min); the
     // beat's part of U is formed as it enters the C registers, from the C it is given there
     logic [PathCostW-1:0] m_prev_rl;
@@ -1098,14 +1153,14 @@ module csgm_aggregate #(
       end
       csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(1), .Lanes(L)) u_rl (
         .clk_i, .ce_i(b0),
-        .cost_i(cb), .prev_i(p_rl), .prev_min_i(m_prev_rl),
+        .cost_i(cb), .prev_i(p_rl), .cand_i('0), .prev_min_i(m_prev_rl),
         .lane_base_i(base_b), .nb_lo_i(lo_rl), .nb_hi_i(hi_rl), .valid_i(!sol_b),
         .p1_i, .p2e_i(bp2e[PRL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_rl), .min_o(m_rl));
     end
     csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(BVS), .Lanes(L),
-                    .MinLag(BML)) u_b (
+                    .MinLag(BML), .CandIn(VC)) u_b (
       .clk_i, .ce_i(ce_b),
-      .cost_i(cb), .prev_i(p_b), .prev_min_i(b_r1_q[PV +: PathCostW]),
+      .cost_i(cb), .prev_i(p_b), .cand_i(cand_b), .prev_min_i(pm_b),
       .lane_base_i(base_b), .nb_lo_i(lo_b), .nb_hi_i(hi_b), .valid_i(below),
       .p1_i, .p2e_i(bp2e[PB*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_b), .min_o(m_b));
     csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_rl (
@@ -1161,16 +1216,33 @@ module csgm_aggregate #(
         .vec_i(br_r2_q[PV-1:0]), .g_i(gb0), .grp_o(p_br), .lo_o(lo_br), .hi_o(hi_br));
       csgm_lane_sel #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW)) u_sel_bl (
         .vec_i(bl_rd[PV-1:0]), .g_i(gb0), .grp_o(p_bl), .lo_o(lo_bl), .hi_o(hi_bl));
+      logic [L*CW2-1:0]     cand_br, cand_bl;
+      logic [PathCostW-1:0] pm_br, pm_bl;
+      if (VC) begin : g_diag_cand
+        csgm_entry_cand #(.PathCostW(PathCostW), .DispCountW(DispCountW), .Lanes(L), .Groups(F), .GW(GW),
+                          .W(CW2), .PE(PE)) u_ec_br (
+          .clk_i, .en_i(ci_take), .g_i(ci_g), .pend_i(pend_b), .cur_i(br_r2_q), .nxt_i(br_r1_q), .p1_i,
+          .num_disp_i, .cand_o(cand_br), .pmin_o(pm_br));
+        csgm_entry_cand #(.PathCostW(PathCostW), .DispCountW(DispCountW), .Lanes(L), .Groups(F), .GW(GW),
+                          .W(CW2), .PE(PE)) u_ec_bl (
+          .clk_i, .en_i(ci_take), .g_i(ci_g), .pend_i(pend_b), .cur_i(bl_rd), .nxt_i(bwd_rd[0*PE +: PE]), .p1_i,
+          .num_disp_i, .cand_o(cand_bl), .pmin_o(pm_bl));
+      end else begin : g_diag_now
+        assign cand_br = '0;
+        assign cand_bl = '0;
+        assign pm_br   = br_r2_q[PV +: PathCostW];
+        assign pm_bl   = bl_rd[PV +: PathCostW];
+      end
       csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(BVS), .Lanes(L),
-                    .MinLag(BML)) u_br (
+                    .MinLag(BML), .CandIn(VC)) u_br (
         .clk_i, .ce_i(ce_b),
-        .cost_i(cb), .prev_i(p_br), .prev_min_i(br_r2_q[PV +: PathCostW]),
+        .cost_i(cb), .prev_i(p_br), .cand_i(cand_br), .prev_min_i(pm_br),
         .lane_base_i(base_b), .nb_lo_i(lo_br), .nb_hi_i(hi_br), .valid_i(below && !sol_b),
         .p1_i, .p2e_i(bp2e[PBR*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_br), .min_o(m_br));
       csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(BVS), .Lanes(L),
-                    .MinLag(BML)) u_bl (
+                    .MinLag(BML), .CandIn(VC)) u_bl (
         .clk_i, .ce_i(ce_b),
-        .cost_i(cb), .prev_i(p_bl), .prev_min_i(bl_rd[PV +: PathCostW]),
+        .cost_i(cb), .prev_i(p_bl), .cand_i(cand_bl), .prev_min_i(pm_bl),
         .lane_base_i(base_b), .nb_lo_i(lo_bl), .nb_hi_i(hi_bl), .valid_i(below && !eol_b),
         .p1_i, .p2e_i(bp2e[PBL*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_bl), .min_o(m_bl));
       csgm_lane_acc #(.Width(PathCostW), .Lanes(L), .Groups(F), .GW(GW), .MinW(PathCostW)) u_acc_br (

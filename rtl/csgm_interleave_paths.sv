@@ -178,11 +178,11 @@ module csgm_interleave_paths #(
   assign steps_o[2*8 +: 8] = absdiff(g0, g_r1);
   csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(PathStages)) u_p (
     .clk_i, .ce_i(adv),
-    .cost_i(c0), .prev_i(pq[PV-1:0]), .prev_min_i(pq[PV +: PathCostW]), .lane_base_i('0), .nb_lo_i('0), .nb_hi_i('0), .valid_i(!sol0_q),
+    .cost_i(c0), .prev_i(pq[PV-1:0]), .cand_i('0), .prev_min_i(pq[PV +: PathCostW]), .lane_base_i('0), .nb_lo_i('0), .nb_hi_i('0), .valid_i(!sol0_q),
     .p1_i, .p2e_i(p2e_i[0*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_p), .min_o(m_p));
   csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(PathStages)) u_v (
     .clk_i, .ce_i(adv),
-    .cost_i(c0), .prev_i(v_r1[PV-1:0]), .prev_min_i(v_r1[PV +: PathCostW]), .lane_base_i('0), .nb_lo_i('0), .nb_hi_i('0), .valid_i(!row00_q),
+    .cost_i(c0), .prev_i(v_r1[PV-1:0]), .cand_i('0), .prev_min_i(v_r1[PV +: PathCostW]), .lane_base_i('0), .nb_lo_i('0), .nb_hi_i('0), .valid_i(!row00_q),
     .p1_i, .p2e_i(p2e_i[2*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_v), .min_o(m_v));
 
   logic [MaxDisp*SumW-1:0] psum;
@@ -200,11 +200,11 @@ module csgm_interleave_paths #(
     assign steps_o[3*8 +: 8] = absdiff(g0, g_rd);
     csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(PathStages)) u_q (
       .clk_i, .ce_i(adv),
-      .cost_i(c0), .prev_i(q_r2[PV-1:0]), .prev_min_i(q_r2[PV +: PathCostW]), .lane_base_i('0), .nb_lo_i('0), .nb_hi_i('0), .valid_i(!row00_q && !sol0_q),
+      .cost_i(c0), .prev_i(q_r2[PV-1:0]), .cand_i('0), .prev_min_i(q_r2[PV +: PathCostW]), .lane_base_i('0), .nb_lo_i('0), .nb_hi_i('0), .valid_i(!row00_q && !sol0_q),
       .p1_i, .p2e_i(p2e_i[1*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_q), .min_o(m_q));
     csgm_sgm_path #(.MaxDisp(MaxDisp), .CostW(CostW), .PathCostW(PathCostW), .DispCountW(DispCountW), .Stages(PathStages)) u_r (
       .clk_i, .ce_i(adv),
-      .cost_i(c0), .prev_i(r_rd[PV-1:0]), .prev_min_i(r_rd[PV +: PathCostW]), .lane_base_i('0), .nb_lo_i('0), .nb_hi_i('0), .valid_i(!row00_q && !eol0_q),
+      .cost_i(c0), .prev_i(r_rd[PV-1:0]), .cand_i('0), .prev_min_i(r_rd[PV +: PathCostW]), .lane_base_i('0), .nb_lo_i('0), .nb_hi_i('0), .valid_i(!row00_q && !eol0_q),
       .p1_i, .p2e_i(p2e_i[3*PathCostW +: PathCostW]), .num_disp_i, .l_o(l_r), .min_o(m_r));
     assign lb_wr = {gd, m_r, l_r, m_v, l_v, m_q, l_q};
     always_comb begin

@@ -19,6 +19,8 @@
 // gives the recurrence the K cycles (docs/rtl.md).
 // MinLag = 1 (the folded vertical and diagonal units, whose minimum is needed a row later): min_o
 // MinLag more cycles after l_o (the minimum tree over one more stage; l_o not delayed).
+// CandIn = 1 (the folded vertical and diagonal units): cand_i holds the candidates Ls(q, d) of the
+// lanes (csgm_path_cand, formed a cycle earlier); prev_i, nb_lo_i, nb_hi_i and p1_i are unused.
 module csgm_sgm_path #(
   parameter int MaxDisp    = csgm_params_pkg::MaxDisp,
   parameter int CostW      = csgm_params_pkg::CostW,
@@ -26,12 +28,14 @@ module csgm_sgm_path #(
   parameter int DispCountW = csgm_params_pkg::DispCountW,
   parameter int Stages     = csgm_params_pkg::PathStages,
   parameter int Lanes      = MaxDisp,  // lanes computed (a lane group of a folded core)
-  parameter int MinLag     = 0         // cycles of min_o after l_o (needs Stages >= 2)
+  parameter int MinLag     = 0,        // cycles of min_o after l_o (needs Stages >= 2)
+  parameter bit CandIn     = 1'b0      // candidates given (cand_i)
 ) (
   input  logic                         clk_i,       // Stages > 1 only
   input  logic                         ce_i,        // Stages > 1 only: the registers advance
   input  logic [Lanes*CostW-1:0]       cost_i,
   input  logic [Lanes*PathCostW-1:0]   prev_i,
+  input  logic [Lanes*(PathCostW+2)-1:0] cand_i,    // CandIn: Ls(q, d) of the lanes
   input  logic [PathCostW-1:0]         prev_min_i,
   input  logic [DispCountW-1:0]        lane_base_i, // d of lane 0 (0 unless folded)
   input  logic [PathCostW-1:0]         nb_lo_i,     // L(q, lane_base_i - 1) (folded)
@@ -73,14 +77,14 @@ module csgm_sgm_path #(
   assign jump = W'(prev_min_i) + W'(p2e_i);
   always_comb begin
     for (int i = 0; i < Lanes; i++) begin
-      m1a[i*W +: W] = W'(prev_i[i*PathCostW +: PathCostW]);
+      m1a[i*W +: W] = CandIn ? cand_i[i*W +: W] : W'(prev_i[i*PathCostW +: PathCostW]);
       lo_a = (i >= 1) ? prev_i[((i >= 1) ? i - 1 : 0)*PathCostW +: PathCostW] : nb_lo_i;
-      if (i >= 1 || lane_base_i != '0) begin
+      if (!CandIn && (i >= 1 || lane_base_i != '0)) begin
         if (W'(lo_a) + W'(p1_i) < m1a[i*W +: W]) m1a[i*W +: W] = W'(lo_a) + W'(p1_i);
       end
       m2a[i*W +: W] = jump;
       hi_a = (i + 1 < Lanes) ? prev_i[((i + 1 < Lanes) ? i + 1 : i)*PathCostW +: PathCostW] : nb_hi_i;
-      if (32'(lane_base_i) + 32'(i + 1) < 32'(MaxDisp)) begin
+      if (!CandIn && 32'(lane_base_i) + 32'(i + 1) < 32'(MaxDisp)) begin
         if (32'(lane_base_i) + 32'(i + 1) < 32'(num_disp_i) && W'(hi_a) + W'(p1_i) < jump)
           m2a[i*W +: W] = W'(hi_a) + W'(p1_i);
       end
@@ -187,6 +191,13 @@ module csgm_sgm_path #(
     min_o = tmin;
   end
 
+  if (CandIn) begin : g_cand_in
+    logic unused_prev;
+    assign unused_prev = ^{prev_i, nb_lo_i, nb_hi_i, p1_i};
+  end else begin : g_cand_here
+    logic unused_cand;
+    assign unused_cand = ^cand_i;
+  end
   if (Stages == 1) begin : g_comb
     logic unused_clk;
     assign unused_clk = clk_i ^ ce_i;

@@ -18,6 +18,7 @@ csgm_run_min.sv
 csgm_lane_acc.sv
 csgm_path_cand.sv
 csgm_path_step.sv
+csgm_entry_cand.sv
 csgm_line_wreg.sv
 csgm_path_min.sv
 csgm_p2_table.sv
