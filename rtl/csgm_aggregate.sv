@@ -738,19 +738,26 @@ module csgm_aggregate #(
 
   // the lag L and the stored cR: dl_q[k] = cR(j-1-k) of the raster stream; at a row end the tail
   // takes the row's last words, tail_q[d] = cR(w-1-d)
-  logic [XW-1:0]      lag_q, lag_idx;
+  // (a per-frame constant from width_i: the tap of dl_q that crd takes is kept one-hot, lag_oh_q,
+  // so no index arithmetic is on the path to the stripe-buffer input)
+  logic [XW-1:0]      lag_q, lag_w;
+  logic [DLN-1:0]     lag_oh_q;   // bit k: L = k + 1
   logic [DLN*CB-1:0]  dl_q, dl_d, tail_q;
   logic [CB-1:0]      crd;
+  assign lag_w = (width_i - XW'(1) < XW'(MaxDisp - 1)) ? width_i - XW'(1) : XW'(MaxDisp - 1);
   always_ff @(posedge clk_i) begin
-    lag_q <= (width_i - XW'(1) < XW'(MaxDisp - 1)) ? width_i - XW'(1) : XW'(MaxDisp - 1);
+    lag_q <= lag_w;
+    for (int k = 0; k < DLN; k++) lag_oh_q[k] <= lag_w == XW'(k + 1);
   end
   if (DLN > 1) begin : g_dl_shift
     assign dl_d = {dl_q[0 +: (DLN-1)*CB], rs_cr};
   end else begin : g_dl_one
     assign dl_d = rs_cr;
   end
-  assign lag_idx = (lag_q == '0) ? '0 : lag_q - XW'(1);
-  assign crd     = (lag_q == '0) ? rs_cr : dl_q[CB*lag_idx +: CB];
+  always_comb begin
+    crd = (lag_q == '0) ? rs_cr : '0;
+    for (int k = 0; k < DLN; k++) crd = crd | (lag_oh_q[k] ? dl_q[k*CB +: CB] : '0);
+  end
 
   logic [SBW-1:0] sb_in_q;
   always_ff @(posedge clk_i) begin
@@ -836,6 +843,9 @@ module csgm_aggregate #(
     assign a_fexp = a_fwd;
   end
 
+  // L - x (XW + 1 bits, negative: its top bit), one subtract for the window's compares with x
+  logic [XW:0] lag_ax;
+  assign lag_ax = {1'b0, lag_q} - {1'b0, a_x};
   for (genvar d = 0; d < MaxDisp; d++) begin : g_win
     if (d < MaxDisp - 1) begin : g_near
       // a row start: the collected words (the tail in the first row of a pass), then the read word
@@ -843,7 +853,7 @@ module csgm_aggregate #(
                                  (XW'(d) < lag_q) ? (a_row0 ? tail_q[d*CB +: CB] : next_q[d*CB +: CB]) : a_crd;
     end else begin : g_far
       // the far end takes the read word while it is cR(x - (D-1)), then holds cR(0)
-      assign win_d[d*CB +: CB] = (a_sol || a_x >= lag_q) ? a_crd : win_q[d*CB +: CB];
+      assign win_d[d*CB +: CB] = (a_sol || lag_ax[XW] || lag_ax == '0) ? a_crd : win_q[d*CB +: CB];
     end
   end
   logic unused_win0;   // slot 0 is only ever replaced
@@ -851,7 +861,7 @@ module csgm_aggregate #(
   // x < L: the read word is window word L-1-x of the next row
   for (genvar k = 0; k < DLN; k++) begin : g_next
     always_ff @(posedge clk_i) begin
-      if (a_fire && {1'b0, a_x} + (XW+1)'(k + 1) == {1'b0, lag_q}) next_q[k*CB +: CB] <= a_crd;
+      if (a_fire && lag_ax == (XW+1)'(k + 1)) next_q[k*CB +: CB] <= a_crd;
     end
   end
 
