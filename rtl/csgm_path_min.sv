@@ -86,36 +86,39 @@ module csgm_path_min #(
     end
   end
   // registered: the NR nodes of U's tree RL levels below its root (the tree is split between
-  // the entry and the path stage), the beat's Cmin, and its Cmin + P2e + m(q) (pm: both stable
-  // from the pixel's second beat on, so right for its last beat)
-  logic [W-1:0]         up_q [NR];
-  logic [CostW-1:0]     cm_q;
-  logic [W-1:0]         pm, cmpm_q;
-  logic [PathCostW-1:0] m_q;
-  assign pm = W'(p2e_i) + W'(m_q);
+  // the entry and the path stage), and the beat's Cmin
+  logic [W-1:0]     up_q [NR];
+  logic [CostW-1:0] cm_q;
   always_ff @(posedge clk_i) begin
     if (la_en_i) begin
       for (int k = 0; k < NR; k++) up_q[k] <= ut[NR + k];
-      cm_q   <= ct[1];
-      cmpm_q <= W'(ct[1]) + pm;
+      cm_q <= ct[1];
     end
   end
   logic [W-1:0] us [1:2*NR-1];
+  logic [W-1:0] um [1:2*NR-1];
   logic [W-1:0] u_q;    // the beat's part of U
+  logic [W-1:0] um_q;   // and the same less m(q) (for the last beat: U's tree and m(q) in parallel)
+  logic [PathCostW-1:0] m_q;
   always_comb begin
-    for (int k = 0; k < NR; k++) us[NR + k] = up_q[k];
-    for (int i = NR - 1; i >= 1; i--) us[i] = (us[2*i] < us[2*i+1]) ? us[2*i] : us[2*i+1];
-    u_q = us[1];
+    for (int k = 0; k < NR; k++) begin
+      us[NR + k] = up_q[k];
+      um[NR + k] = up_q[k] - W'(m_q);   // no wrap: every node is >= m(q) (or all ones)
+    end
+    for (int i = NR - 1; i >= 1; i--) begin
+      us[i] = (us[2*i] < us[2*i+1]) ? us[2*i] : us[2*i+1];
+      um[i] = (um[2*i] < um[2*i+1]) ? um[2*i] : um[2*i+1];
+    end
+    u_q  = us[1];
+    um_q = um[1];
   end
 
   // ---- at the path stage: the running minima and m(p) ----------------------------------------
   // Beat 0 (never the last: F >= 2) starts the running minima, with group 0's candidate across its
-  // upper edge (e0); the last beat ends them into m(p) = min(U - m(q), Cmin + P2e)
-  //   = min(u, rjm) - m(q),  rjm = min(ur, Cmin + P2e + m(q))
-  // (every term is >= m(q)): rjm comes from registers alone (the running minimum of Cmin + P2e +
-  // m(q) kept beside that of Cmin), and u - m(q) and rjm - m(q) are formed while u is compared
-  // with rjm, so the loop through m_q is U's last levels, a compare and a select (no e0 in it).
-  logic [W-1:0]         e0, ub0, u_d, u_last, ur_q, jm, rjm, ua, ub, cmrpm_q;
+  // upper edge (e0); the last beat ends them into m(p) = min(U - m(q), Cmin + P2e), formed as
+  // min(min(u - m(q), ur - m(q)), jump): the loop through m_q is a subtract ahead of U's last
+  // levels and one minimum (no e0 in it); ur - m(q) and the jump are formed alongside.
+  logic [W-1:0]         e0, ub0, u_d, u_last, ur_q, jump, rj;
   logic [PathCostW-1:0] mc;   // (m(p) fits PathCostW bits)
   logic [CostW-1:0]     cm_d, cm_last, cmr_q;
   always_comb begin
@@ -125,17 +128,14 @@ module csgm_path_min #(
     cm_last = (cm_q < cmr_q) ? cm_q : cmr_q;
     u_d     = (st_g_i == '0) ? ub0 : u_last;
     cm_d    = (st_g_i == '0) ? cm_q : cm_last;
-    jm      = (cmpm_q < cmrpm_q) ? cmpm_q : cmrpm_q;
-    rjm     = (ur_q < jm) ? ur_q : jm;
-    ua      = u_q - W'(m_q);
-    ub      = rjm - W'(m_q);
-    mc      = PathCostW'((u_q < rjm) ? ua : ub);
+    jump    = W'(cm_last) + W'(p2e_i);
+    rj      = (ur_q - W'(m_q) < jump) ? ur_q - W'(m_q) : jump;
+    mc      = PathCostW'((um_q < rj) ? um_q : rj);
   end
   always_ff @(posedge clk_i) begin
     if (st_en_i) begin
-      ur_q    <= u_d;
-      cmr_q   <= cm_d;
-      cmrpm_q <= W'(cm_d) + pm;
+      ur_q  <= u_d;
+      cmr_q <= cm_d;
       if (32'(st_g_i) == F - 1) begin
         if (!st_valid_i) m_q <= PathCostW'(cm_last);
         else             m_q <= mc;
